@@ -1,0 +1,5 @@
+add_subdirectory(core)
+add_subdirectory(rigid_body)
+add_subdirectory(tire)
+add_subdirectory(beam)
+add_subdirectory(plate)

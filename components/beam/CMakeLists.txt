@@ -1,0 +1,1 @@
+# Filled by the beam work (issue 3).

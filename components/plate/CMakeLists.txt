@@ -1,0 +1,1 @@
+# Filled by the plate work (issue 4).
