@@ -28,13 +28,15 @@ pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 find_package(nlohmann_json 3 REQUIRED)
 
 include_directories(${CMAKE_SOURCE_DIR})
+if(MOWERSIM_TESTS)
+  enable_testing()
+endif()
 
 add_subdirectory(components)
 add_subdirectory(fmus)
 add_subdirectory(master)
 
 if(MOWERSIM_TESTS)
-  enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)

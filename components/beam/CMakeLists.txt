@@ -1,1 +1,16 @@
-# Filled by the beam work (issue 3).
+# 3D Timoshenko beam: section, element and mesh builder (physics only, no FMI).
+add_library(mowersim_beam STATIC
+  section.cpp
+  element.cpp
+  builder.cpp
+)
+target_link_libraries(mowersim_beam PUBLIC Eigen3::Eigen)
+target_include_directories(mowersim_beam PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(mowersim_beam PUBLIC cxx_std_20)
+
+# Benchmark (bench/beam_bench.cpp, Google Benchmark from libbenchmark-dev). Not built from
+# here; to be wired from bench/ by the top level, for example:
+#
+#   find_package(benchmark REQUIRED)
+#   add_executable(beam_bench ${PROJECT_SOURCE_DIR}/bench/beam_bench.cpp)
+#   target_link_libraries(beam_bench PRIVATE mowersim_beam benchmark::benchmark)

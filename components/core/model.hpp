@@ -44,9 +44,6 @@ class Model {
   // leaves initialization mode, and again after parameters change through an FMU state restore.
   virtual void setup(const ModelContext& context) = 0;
 
-  // Start values of the states after setup (e.g. the static preload). Default: keep x as given.
-  virtual void initial_states(Eigen::Ref<Eigen::VectorXd> x) const { (void)x; }
-
   // x' = f(t, x, u). Sizes as declared.
   virtual void derivatives(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                            Eigen::Ref<Eigen::VectorXd> dx) const = 0;
@@ -60,6 +57,17 @@ class Model {
   // stored as explicit zeros): the modelDescription's dependencies come from it.
   virtual Eigen::SparseMatrix<double> jacobian(double t, const Eigen::VectorXd& x,
                                                const Eigen::VectorXd& u) const = 0;
+
+  // True if f and g are linear in x and u (the Jacobian never changes after setup).
+  virtual bool linear() const { return false; }
+
+  // Advances x over h with the inputs u held constant, exactly (to rounding), if the model
+  // knows how (linear structures with proportional damping do, through their modes). Returns
+  // false if it does not; the co-simulation layer then integrates numerically.
+  virtual bool advance_exact(double h, const Eigen::VectorXd& u, Eigen::VectorXd& x) const {
+    (void)h, (void)u, (void)x;
+    return false;
+  }
 
   // State events: functions whose sign change marks a change of the equations (a tire leaving
   // the ground). event_name(i, rising) says in words what a crossing means, for the log.

@@ -1,1 +1,10 @@
-# Filled by the beam work (issue 3).
+# Beam component tests: one executable, every claim checked against an independent reference.
+add_executable(beam_tests
+  section_test.cpp
+  element_test.cpp
+  builder_test.cpp
+  modal_test.cpp
+  timoshenko_exact.cpp
+)
+target_link_libraries(beam_tests PRIVATE mowersim_beam GTest::gmock GTest::gtest_main)
+gtest_discover_tests(beam_tests)

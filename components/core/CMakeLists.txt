@@ -1,0 +1,2 @@
+add_library(mowersim_core STATIC variables.cpp linear_structure.cpp)
+target_link_libraries(mowersim_core PUBLIC Eigen3::Eigen)

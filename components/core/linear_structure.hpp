@@ -1,0 +1,75 @@
+// Generic first-order form of a linear structure with mechanical ports:
+//   q' = v
+//   M v' = f_gravity + sum_k T_k^T w_k - K q - C v
+//   port k:  [u_k; theta_k] = T_k q,  [u_k'; theta_k'] = T_k v
+// T_k (6 x ndof) maps the DOF to the port's small displacement and rotation; its transpose
+// carries the port wrench w_k = [f_k; m_k] back to the DOF (principle of virtual work).
+// RigidBody, TimoshenkoBeam and CraigBamptonPlate are all this model with different M, C, K, T.
+#pragma once
+
+#include <Eigen/Dense>
+#include <string>
+#include <vector>
+
+#include "components/core/model.hpp"
+#include "components/core/structure.hpp"
+
+namespace mowersim::core {
+
+class LinearStructureModel : public Model {
+ public:
+  void derivatives(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                   Eigen::Ref<Eigen::VectorXd> dx) const override;
+  void outputs(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+               Eigen::Ref<Eigen::VectorXd> y) const override;
+  Eigen::SparseMatrix<double> jacobian(double t, const Eigen::VectorXd& x,
+                                       const Eigen::VectorXd& u) const override;
+  bool linear() const override { return true; }
+  // Exact zero-order-hold step through the undamped modes when C is proportional (diagonal in
+  // modal coordinates, e.g. Rayleigh damping): each mode q_i'' + c_i q_i' + w_i^2 q_i = p_i is
+  // advanced with the exponential of its 3 x 3 augmented matrix.
+  bool advance_exact(double h, const Eigen::VectorXd& u, Eigen::VectorXd& x) const override;
+
+  const StructuralModel& structure() const { return structure_; }
+  int num_dofs() const { return num_dofs_; }
+
+ protected:
+  // Declares the states q.<dof> and v.<dof> for each DOF name with its unit ("m" or "rad", or
+  // "1" for generalized coordinates), then the ports. Call from declare().
+  // `may_damp`: whether C can be non-zero for some parameter values (fixes the declared
+  // dependency of v' on v, whatever the current damping is).
+  void declare_structure(VariableTable& table, const std::vector<std::string>& dof_names,
+                         const std::vector<std::string>& dof_units, std::vector<Port>& ports,
+                         const std::vector<std::string>& port_descriptions, bool may_damp);
+
+  // Sets the matrices. `port_maps[k]` is T_k (6 x ndof) for ports[k] and must carry its full
+  // structural pattern. Gravity acts as -g M e_z, with e_z the rigid vertical translation of
+  // the structure's nodes (DOF 6i+2 of each node i, generalized DOF untouched). Throws
+  // InvalidParameter if M is not positive definite. Call from setup().
+  void assemble(StructuralModel structure, std::vector<SparseMatrix> port_maps,
+                double gravity_m_s2);
+
+ private:
+  int num_dofs_ = 0;
+  bool may_damp_ = false;
+  std::vector<Port>* ports_ = nullptr;
+  StructuralModel structure_;
+  std::vector<SparseMatrix> port_maps_;
+  Eigen::MatrixXd a_q_;     // -M^-1 K
+  Eigen::MatrixXd a_v_;     // -M^-1 C
+  Eigen::MatrixXd b_;       //  M^-1 T^T (all ports stacked)
+  Eigen::VectorXd g_;       //  M^-1 f_gravity
+  SparseMatrix jacobian_;
+  // Modal data for advance_exact (empty if C is not proportional).
+  bool modal_ok_ = false;
+  Eigen::MatrixXd phi_;      // mass-normalized modes, columns
+  Eigen::MatrixXd phi_t_m_;  // Phi^T M: modal coordinates from DOF
+  Eigen::MatrixXd modal_b_;  // Phi^T T^T
+  Eigen::VectorXd modal_g_;  // Phi^T f_gravity
+  Eigen::VectorXd omega2_;   // w_i^2, rad^2/s^2
+  Eigen::VectorXd modal_c_;  // c_i = phi_i^T C phi_i, 1/s
+  mutable double cached_h_ = -1.0;
+  mutable std::vector<Eigen::Matrix3d> cached_exp_;
+};
+
+}  // namespace mowersim::core

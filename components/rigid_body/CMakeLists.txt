@@ -1,0 +1,2 @@
+add_library(mowersim_rigid_body STATIC rigid_body.cpp)
+target_link_libraries(mowersim_rigid_body PUBLIC mowersim_core)

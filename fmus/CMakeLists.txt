@@ -1,0 +1,78 @@
+# The generic FMI 2.0 layer and the rule that turns a component into <Name>.fmu.
+add_library(mowersim_fmi_description STATIC adapter/model_description.cpp)
+target_link_libraries(mowersim_fmi_description PUBLIC mowersim_core)
+
+add_library(mowersim_fmi_runtime STATIC adapter/instance.cpp adapter/cvode_stepper.cpp)
+target_link_libraries(mowersim_fmi_runtime PUBLIC mowersim_core
+  SUNDIALS::cvode_static SUNDIALS::sunlinsoldense_static SUNDIALS::sunmatrixdense_static
+  SUNDIALS::nvecserial_static SUNDIALS::generic_static)
+
+set(MOWERSIM_FMU_NAMES "" CACHE INTERNAL "")
+
+# mowersim_add_fmu(<Name> BINDING <file> LIBS <libs> [RESOURCES_DIR <dir> RESOURCES_DEPENDS <t>])
+# Builds <Name>_describe (writes modelDescription.xml and the GUID source), the shared object
+# <Name>.so exporting only fmi2* symbols, and packs build/fmus/<Name>.fmu.
+function(mowersim_add_fmu NAME)
+  cmake_parse_arguments(ARG "" "BINDING;RESOURCES_DIR" "LIBS;RESOURCES_DEPENDS" ${ARGN})
+  set(stage ${MOWERSIM_FMU_DIR}/${NAME})
+  set(guid_cpp ${CMAKE_CURRENT_BINARY_DIR}/${NAME}_guid.cpp)
+
+  add_executable(${NAME}_describe adapter/describe_main.cpp ${ARG_BINDING})
+  target_link_libraries(${NAME}_describe PRIVATE mowersim_fmi_description ${ARG_LIBS})
+  set_target_properties(${NAME}_describe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
+  add_custom_command(
+    OUTPUT ${stage}/modelDescription.xml ${guid_cpp}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${stage}
+    COMMAND ${NAME}_describe ${stage}/modelDescription.xml ${guid_cpp} ${ARG_RESOURCES_DIR}
+    DEPENDS ${NAME}_describe ${ARG_RESOURCES_DEPENDS}
+    COMMENT "Describing FMU ${NAME}")
+
+  add_library(${NAME} SHARED adapter/fmi2_export.cpp ${ARG_BINDING} ${guid_cpp})
+  target_link_libraries(${NAME} PRIVATE mowersim_fmi_runtime ${ARG_LIBS})
+  set_target_properties(${NAME} PROPERTIES PREFIX "" OUTPUT_NAME ${NAME}
+    LIBRARY_OUTPUT_DIRECTORY ${stage}/binaries/linux64
+    LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map
+    BUILD_RPATH "$ORIGIN")
+  target_link_options(${NAME} PRIVATE
+    -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map -Wl,--exclude-libs,ALL)
+  if(NOT MOWERSIM_SANITIZE)
+    target_link_options(${NAME} PRIVATE -Wl,--no-undefined)
+  endif()
+
+  set(contents modelDescription.xml binaries)
+  set(copy_resources "")
+  if(ARG_RESOURCES_DIR)
+    list(APPEND contents resources)
+    set(copy_resources COMMAND ${CMAKE_COMMAND} -E copy_directory ${ARG_RESOURCES_DIR} ${stage}/resources)
+  endif()
+  add_custom_command(
+    OUTPUT ${MOWERSIM_FMU_DIR}/${NAME}.fmu
+    ${copy_resources}
+    COMMAND ${CMAKE_COMMAND} -E rm -f ${MOWERSIM_FMU_DIR}/${NAME}.fmu.tmp
+    COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ../${NAME}.fmu.tmp --format=zip ${contents}
+    COMMAND ${CMAKE_COMMAND} -E rename ${MOWERSIM_FMU_DIR}/${NAME}.fmu.tmp ${MOWERSIM_FMU_DIR}/${NAME}.fmu
+    DEPENDS ${NAME} ${stage}/modelDescription.xml ${ARG_RESOURCES_DEPENDS}
+    COMMENT "Packing ${NAME}.fmu")
+  add_custom_target(${NAME}_fmu ALL DEPENDS ${MOWERSIM_FMU_DIR}/${NAME}.fmu)
+
+  # One source of truth: the committed modelDescriptions/<Name>.xml must equal the generated one.
+  add_test(NAME ModelDescription.${NAME}MatchesVariableTable
+    COMMAND ${CMAKE_COMMAND} -E compare_files
+      ${PROJECT_SOURCE_DIR}/modelDescriptions/${NAME}.xml ${stage}/modelDescription.xml)
+  set(MOWERSIM_FMU_NAMES ${MOWERSIM_FMU_NAMES} ${NAME} CACHE INTERNAL "")
+endfunction()
+
+mowersim_add_fmu(Tire BINDING bindings/tire.cpp LIBS mowersim_tire)
+mowersim_add_fmu(RigidBody BINDING bindings/rigid_body.cpp LIBS mowersim_rigid_body)
+
+# cmake --build build --target update_model_descriptions: copy the generated descriptions
+# into modelDescriptions/ (after a deliberate change of a variable table).
+set(copies "")
+foreach(n ${MOWERSIM_FMU_NAMES})
+  list(APPEND copies COMMAND ${CMAKE_COMMAND} -E copy ${MOWERSIM_FMU_DIR}/${n}/modelDescription.xml
+       ${PROJECT_SOURCE_DIR}/modelDescriptions/${n}.xml)
+endforeach()
+add_custom_target(update_model_descriptions ${copies} VERBATIM)
+foreach(n ${MOWERSIM_FMU_NAMES})
+  add_dependencies(update_model_descriptions ${n}_fmu)
+endforeach()

@@ -1,0 +1,20 @@
+// What one FMU adds to the generic layer: its identifier, a sentence, and a factory. Each
+// fmus/bindings/<name>.cpp defines kBinding; the build generates kGuid from the description.
+#pragma once
+
+#include <memory>
+
+#include "components/core/model.hpp"
+
+namespace mowersim::fmu {
+
+struct Binding {
+  const char* identifier;
+  const char* description;
+  std::unique_ptr<core::Model> (*create)();
+};
+
+extern const Binding kBinding;
+extern const char* const kGuid;
+
+}  // namespace mowersim::fmu
