@@ -114,8 +114,7 @@ CraigBamptonResult craig_bampton(const core::StructuralModel& full,
     const Eigen::MatrixXd m_bm = (m_ib + m_ii_psi).transpose() * phi;
     m_r.topRightCorner(nb, num_modes) = m_bm;
     m_r.bottomLeftCorner(num_modes, nb) = m_bm.transpose();
-    m_r.bottomRightCorner(num_modes, num_modes) =
-        symmetric_part(phi.transpose() * (m_ii * phi));
+    m_r.bottomRightCorner(num_modes, num_modes) = symmetric_part(phi.transpose() * (m_ii * phi));
   }
   result.reduced.stiffness = k_r.sparseView(1.0, 0.0);
   result.reduced.mass = m_r.sparseView(1.0, 0.0);

@@ -149,8 +149,9 @@ Eigen::SparseMatrix<double> read_matrix_market(const std::string& path) {
       v = p.parse_value(tok[2]);
       if (i < 1 || i > rows || j < 1 || j > cols) p.fail("index out of range");
       if (symmetric && i < j) {
-        p.fail("entry above the diagonal in a symmetric file (only the lower triangle is "
-               "stored)");
+        p.fail(
+            "entry above the diagonal in a symmetric file (only the lower triangle is "
+            "stored)");
       }
       if (!seen.emplace(i, j).second) p.fail("duplicate entry");
     } else {

@@ -8,8 +8,7 @@
 
 namespace mowersim::plate {
 
-Region rectangle_region(std::string name, const PlanePoint& centre, double size_x,
-                        double size_y) {
+Region rectangle_region(std::string name, const PlanePoint& centre, double size_x, double size_y) {
   const double hx = 0.5 * size_x, hy = 0.5 * size_y;
   return Region{std::move(name),
                 {centre + PlanePoint(-hx, -hy), centre + PlanePoint(hx, -hy),
@@ -92,8 +91,7 @@ PlateMesh generate_mesh(const PlateSpec& spec) {
                               centre.y() > h.min.y() && centre.y() < h.max.y());
       }
       if (in_hole) continue;
-      const std::array<int, 4> q = {grid(i, j), grid(i + 1, j), grid(i + 1, j + 1),
-                                    grid(i, j + 1)};
+      const std::array<int, 4> q = {grid(i, j), grid(i + 1, j), grid(i + 1, j + 1), grid(i, j + 1)};
       for (int n : q) used[n] = 1;
       quads.push_back(q);
     }

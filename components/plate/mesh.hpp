@@ -24,8 +24,7 @@ struct Region {
 };
 
 // Axis-parallel rectangle given by its centre and side lengths (m), as a 4-vertex region.
-Region rectangle_region(std::string name, const PlanePoint& centre, double size_x,
-                        double size_y);
+Region rectangle_region(std::string name, const PlanePoint& centre, double size_x, double size_y);
 
 // Area centroid of a simple polygon (shoelace formula). Throws std::invalid_argument for fewer
 // than three vertices or zero area.
@@ -40,16 +39,16 @@ struct RectHole {
 
 // Everything that defines the plate model.
 struct PlateSpec {
-  double length_x = 1.0;                          // plate size along x, m
-  double width_y = 1.0;                           // plate size along y, m
-  double thickness = 0.004;                       // t, m
+  double length_x = 1.0;                             // plate size along x, m
+  double width_y = 1.0;                              // plate size along y, m
+  double thickness = 0.004;                          // t, m
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // global position of corner (0, 0), m
-  int nx = 10;                                    // elements along x
-  int ny = 10;                                    // elements along y
+  int nx = 10;                                       // elements along x
+  int ny = 10;                                       // elements along y
   Material material;
-  double drilling_ratio = 1e-3;                   // see ShellSection
+  double drilling_ratio = 1e-3;  // see ShellSection
   std::vector<RectHole> holes;
-  std::vector<Region> regions;                    // interface regions, in DOF order
+  std::vector<Region> regions;  // interface regions, in DOF order
 };
 
 // Throws std::invalid_argument naming the offending field if the spec is unusable (sizes,

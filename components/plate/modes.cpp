@@ -40,8 +40,8 @@ class CholmodShiftInvert {
   Eigen::Index rows() const { return k_.rows(); }
   Eigen::Index cols() const { return k_.cols(); }
   void set_shift(double sigma) {
-    factor_ = detail::factorize(sigma == 0.0 ? k_ : core::SparseMatrix(k_ - sigma * m_),
-                                "K - shift M");
+    factor_ =
+        detail::factorize(sigma == 0.0 ? k_ : core::SparseMatrix(k_ - sigma * m_), "K - shift M");
   }
   void perform_op(const double* x_in, double* y_out) const {
     Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
@@ -70,7 +70,8 @@ Modes solve_modes(const core::SparseMatrix& stiffness, const core::SparseMatrix&
   CholmodShiftInvert op(stiffness, mass);
   Spectra::SparseSymMatProd<double> bop(mass);
   // Krylov subspace size: Spectra recommends ncv >= 2 nev; a few more converge faster.
-  const Eigen::Index ncv = std::min<Eigen::Index>(n, std::max<Eigen::Index>(2 * count + 1, count + 20));
+  const Eigen::Index ncv =
+      std::min<Eigen::Index>(n, std::max<Eigen::Index>(2 * count + 1, count + 20));
   Spectra::SymGEigsShiftSolver<CholmodShiftInvert, Spectra::SparseSymMatProd<double>,
                                Spectra::GEigsMode::ShiftInvert>
       solver(op, bop, count, ncv, shift);

@@ -16,8 +16,8 @@ namespace mowersim::plate {
 struct PlateReduction {
   PlateSpec spec;
   PlateMesh mesh;
-  core::StructuralModel full;              // unreduced FE model
-  std::vector<InterfacePoint> interface;   // one per region, in region order
+  core::StructuralModel full;             // unreduced FE model
+  std::vector<InterfacePoint> interface;  // one per region, in region order
   CraigBamptonResult reduction;
 };
 

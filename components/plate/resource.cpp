@@ -47,8 +47,8 @@ void check_matrix(const core::SparseMatrix& a, Eigen::Index n, const std::string
   const core::SparseMatrix asym = a - core::SparseMatrix(a.transpose());
   const double max_asym = asym.coeffs().size() ? asym.coeffs().cwiseAbs().maxCoeff() : 0.0;
   if (max_asym > kSymmetryTol * max_abs) {
-    throw ResourceError(where + ": matrix is not symmetric (max |a_ij - a_ji| = " +
-                        std::to_string(max_asym) + ")");
+    throw ResourceError(
+        where + ": matrix is not symmetric (max |a_ij - a_ji| = " + std::to_string(max_asym) + ")");
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     const double aii = a.coeff(i, i);
@@ -63,12 +63,16 @@ void check_matrix(const core::SparseMatrix& a, Eigen::Index n, const std::string
   if (eig.info() != Eigen::Success) throw ResourceError(where + ": eigenvalue check failed");
   const double lmin = eig.eigenvalues().minCoeff();
   if (positive_definite && !(lmin > kPdTol)) {
-    throw ResourceError(where + ": matrix is not positive definite (smallest eigenvalue of the "
-                        "diagonally scaled matrix " + std::to_string(lmin) + ")");
+    throw ResourceError(where +
+                        ": matrix is not positive definite (smallest eigenvalue of the "
+                        "diagonally scaled matrix " +
+                        std::to_string(lmin) + ")");
   }
   if (!positive_definite && !(lmin >= -kPsdTol)) {
-    throw ResourceError(where + ": matrix is not positive semi-definite (smallest eigenvalue of "
-                        "the diagonally scaled matrix " + std::to_string(lmin) + ")");
+    throw ResourceError(where +
+                        ": matrix is not positive semi-definite (smallest eigenvalue of "
+                        "the diagonally scaled matrix " +
+                        std::to_string(lmin) + ")");
   }
 }
 
@@ -102,8 +106,8 @@ json units_json() {
 // A file name inside the folder: no directories, so a metadata file cannot point elsewhere.
 std::string plain_file_name(const std::string& name, const std::string& where,
                             const std::string& key) {
-  if (name.empty() || name.find('/') != std::string::npos ||
-      name.find('\\') != std::string::npos || name == "." || name == "..") {
+  if (name.empty() || name.find('/') != std::string::npos || name.find('\\') != std::string::npos ||
+      name == "." || name == "..") {
     throw ResourceError(where + ": field 'matrices." + key + "' must be a plain file name");
   }
   return name;
@@ -129,8 +133,8 @@ void validate_reduced(const ReducedResource& r, const std::string& where_m,
                       const std::string& where_k) {
   if (r.interface.empty()) throw ResourceError(where_m + ": no interface nodes");
   if (r.num_modes < 0) throw ResourceError(where_m + ": negative number of modes");
-  const Eigen::Index n = core::kNodeDofs * static_cast<Eigen::Index>(r.interface.size()) +
-                         r.num_modes;
+  const Eigen::Index n =
+      core::kNodeDofs * static_cast<Eigen::Index>(r.interface.size()) + r.num_modes;
   check_matrix(r.model.mass, n, where_m, true);
   check_matrix(r.model.stiffness, n, where_k, false);
 }
@@ -220,7 +224,8 @@ ReducedResource read_resource(const std::string& dir) {
     }
     for (const json& v : f) {
       if (!v.is_number() || !(v.get<double>() >= 0.0)) {
-        throw ResourceError(where + ": 'reduction.fixed_interface_frequencies_hz' holds a "
+        throw ResourceError(where +
+                            ": 'reduction.fixed_interface_frequencies_hz' holds a "
                             "negative or non-numeric value");
       }
       r.mode_frequencies_hz.push_back(v.get<double>());
@@ -270,22 +275,21 @@ ReducedResource read_resource(const std::string& dir) {
     r.interface.push_back(node);
   }
   const long long n_dofs = get_int(order, "num_dofs", where, "dof_order.");
-  const long long expected = core::kNodeDofs * static_cast<long long>(r.interface.size()) +
-                             r.num_modes;
+  const long long expected =
+      core::kNodeDofs * static_cast<long long>(r.interface.size()) + r.num_modes;
   if (n_dofs != expected) {
-    throw ResourceError(where + ": 'dof_order.num_dofs' = " + std::to_string(n_dofs) +
-                        " but 6 x " + std::to_string(r.interface.size()) +
-                        " interface nodes + " + std::to_string(r.num_modes) + " modes = " +
-                        std::to_string(expected));
+    throw ResourceError(where + ": 'dof_order.num_dofs' = " + std::to_string(n_dofs) + " but 6 x " +
+                        std::to_string(r.interface.size()) + " interface nodes + " +
+                        std::to_string(r.num_modes) + " modes = " + std::to_string(expected));
   }
   if (meta.contains("source")) r.source = meta.at("source");
 
   const json& files = field(meta, "matrices", where, "");
   const fs::path m_path =
       folder / plain_file_name(get_string(files, "mass", where, "matrices."), where, "mass");
-  const fs::path k_path = folder / plain_file_name(get_string(files, "stiffness", where,
-                                                              "matrices."),
-                                                   where, "stiffness");
+  const fs::path k_path =
+      folder /
+      plain_file_name(get_string(files, "stiffness", where, "matrices."), where, "stiffness");
   r.model.mass = read_matrix_market(m_path.string());
   r.model.stiffness = read_matrix_market(k_path.string());
   validate_reduced(r, m_path.string(), k_path.string());

@@ -31,7 +31,7 @@ struct ReducedResource {
   core::StructuralModel model;
   std::vector<InterfaceNode> interface;
   int num_modes = 0;
-  std::string method = "craig-bampton";  // reduction method, e.g. "craig-bampton"
+  std::string method = "craig-bampton";     // reduction method, e.g. "craig-bampton"
   std::vector<double> mode_frequencies_hz;  // fixed-interface frequencies; empty if unknown
   nlohmann::json source = nlohmann::json::object();  // free-form description (plate geometry)
 };

@@ -89,8 +89,8 @@ ElementMatrix integrate(const std::array<Eigen::Vector2d, 4>& x, const DMat& d, 
 // Row of the covariant transverse shear strain e_r = dw/dr + x_r ry - y_r rx (dir = 0) or
 // e_s = dw/ds + x_s ry - y_s rx (dir = 1) evaluated at the point (r, s) from the displacement
 // interpolation; used at the MITC4 tying points.
-Eigen::Matrix<double, 1, 24> covariant_shear_row(const std::array<Eigen::Vector2d, 4>& x,
-                                                 double r, double s, int dir) {
+Eigen::Matrix<double, 1, 24> covariant_shear_row(const std::array<Eigen::Vector2d, 4>& x, double r,
+                                                 double s, int dir) {
   const ShapeFunctions f = shape(r, s);
   const Eigen::Vector4d& dn = dir == 0 ? f.dn_r : f.dn_s;
   double x_d = 0.0, y_d = 0.0;
@@ -152,12 +152,9 @@ Eigen::Matrix3d ShellSection::bending_matrix() const {
   return isotropic_plane_stress(flexural_rigidity(), material_.poisson_ratio);
 }
 
-double ShellSection::shear_stiffness() const {
-  return 5.0 / 6.0 * shear_modulus() * thickness_;
-}
+double ShellSection::shear_stiffness() const { return 5.0 / 6.0 * shear_modulus() * thickness_; }
 
-Mitc4Element::Mitc4Element(const std::array<Eigen::Vector2d, 4>& nodes,
-                           const ShellSection& section)
+Mitc4Element::Mitc4Element(const std::array<Eigen::Vector2d, 4>& nodes, const ShellSection& section)
     : nodes_(nodes), section_(section) {
   // Check the Jacobian at the corners and the centre: positive everywhere for a convex,
   // counter-clockwise quadrilateral.

@@ -1,11 +1,11 @@
 // Element-level checks of the MITC4 shell: rigid-body modes, patch tests against the exact
 // strain energy of constant-strain fields, mass totals.
+#include "components/plate/shell.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
-
-#include "components/plate/shell.hpp"
 
 namespace mowersim::plate {
 namespace {
@@ -82,7 +82,8 @@ TEST(Mitc4Element, PassesConstantCurvaturePatchTestOnDistortedElement) {
   const auto x = distorted_quad();
   const Mitc4Element e(x, section);
   const double c = 0.7;  // 1/m
-  const Vec24 u = nodal(x, [c](double xx, double) { return Dof6(0, 0, -c * xx * xx / 2, 0, c * xx, 0); });
+  const Vec24 u =
+      nodal(x, [c](double xx, double) { return Dof6(0, 0, -c * xx * xx / 2, 0, c * xx, 0); });
   const double energy = 0.5 * u.dot(e.stiffness() * u);
   const double exact = 0.5 * section.flexural_rigidity() * c * c * quad_area(x);
   EXPECT_NEAR(energy, exact, 1e-10 * exact);  // round-off only
@@ -92,7 +93,8 @@ TEST(Mitc4Element, PassesConstantCurvaturePatchTestOnDistortedElement) {
     return Dof6(0, 0, -c * xx * y / 2, -c * xx / 2, c * y / 2, 0);
   });
   const double twist = 0.5 * t.dot(e.stiffness() * t);
-  const double twist_exact = 0.5 * section.flexural_rigidity() * 0.5 * (1 - 0.3) * c * c * quad_area(x);
+  const double twist_exact =
+      0.5 * section.flexural_rigidity() * 0.5 * (1 - 0.3) * c * c * quad_area(x);
   EXPECT_NEAR(twist, twist_exact, 1e-10 * twist_exact);
 }
 
