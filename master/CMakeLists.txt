@@ -1,1 +1,15 @@
+find_package(CLI11 REQUIRED)
 
+add_library(mowersim_import STATIC
+  import/temp_dir.cpp import/archive.cpp import/model_description.cpp import/fmu.cpp)
+target_link_libraries(mowersim_import PUBLIC pugixml::pugixml PkgConfig::LIBZIP ${CMAKE_DL_LIBS})
+
+add_library(mowersim_analysis STATIC analysis/free_decay.cpp io/atomic_file.cpp)
+target_link_libraries(mowersim_analysis PUBLIC Eigen3::Eigen)
+
+add_executable(mowersim cli/main.cpp cli/demo.cpp)
+target_link_libraries(mowersim PRIVATE mowersim_import mowersim_analysis CLI11::CLI11)
+# The CLI finds the FMUs next to itself (build/bin/../fmus); it needs them built.
+foreach(n ${MOWERSIM_FMU_NAMES})
+  add_dependencies(mowersim ${n}_fmu)
+endforeach()

@@ -5,7 +5,8 @@ add_library(mowersim_beam STATIC
   builder.cpp
 )
 target_link_libraries(mowersim_beam PUBLIC Eigen3::Eigen)
-target_include_directories(mowersim_beam PUBLIC ${PROJECT_SOURCE_DIR})
+# Repository root, so that "components/beam/section.hpp" resolves for every consumer.
+target_include_directories(mowersim_beam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_compile_features(mowersim_beam PUBLIC cxx_std_20)
 
 # Benchmark (bench/beam_bench.cpp, Google Benchmark from libbenchmark-dev). Not built from

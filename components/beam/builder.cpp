@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mowersim::beam {
@@ -60,8 +61,14 @@ core::StructuralModel build_beam(const BeamProperties& properties, int num_eleme
   static const char* const kDofSuffix[core::kNodeDofs] = {"ux", "uy", "uz", "rx", "ry", "rz"};
   model.dof_names.reserve(num_dofs);
   for (int i = 0; i < num_nodes; ++i) {
+    // Appends rather than operator+ chains: GCC 12 emits a false -Wrestrict on the latter.
+    std::string prefix = "n";
+    prefix += std::to_string(i);
     for (const char* suffix : kDofSuffix) {
-      model.dof_names.push_back("n" + std::to_string(i) + "." + suffix);
+      std::string name = prefix;
+      name += '.';
+      name += suffix;
+      model.dof_names.push_back(std::move(name));
     }
   }
 
@@ -95,7 +102,8 @@ core::StructuralModel build_beam(const BeamProperties& properties, int num_eleme
   model.stiffness.setFromTriplets(stiffness_entries.begin(), stiffness_entries.end());
   model.mass.resize(num_dofs, num_dofs);
   model.mass.setFromTriplets(mass_entries.begin(), mass_entries.end());
-  model.damping = properties.rayleigh_alpha * model.mass + properties.rayleigh_beta * model.stiffness;
+  model.damping =
+      properties.rayleigh_alpha * model.mass + properties.rayleigh_beta * model.stiffness;
   model.damping.makeCompressed();
   return model;
 }

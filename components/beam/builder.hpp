@@ -15,7 +15,7 @@ struct BeamProperties {
   // Lies in the local x-z plane; fixes the section axes (see element.hpp). Must not be
   // parallel to `direction`.
   Eigen::Vector3d orientation = Eigen::Vector3d::UnitZ();
-  double length = 0.0;   // m
+  double length = 0.0;        // m
   SectionProperties section;  // e.g. RectangularTube(w, h, t).properties(nu)
   Material material;
   // Rayleigh damping C = rayleigh_alpha M + rayleigh_beta K: alpha in 1/s, beta in s.

@@ -88,9 +88,9 @@ Eigen::Matrix4d plane_stiffness(double bending_stiffness, double phi, double len
   const double l = length;
   const double c = bending_stiffness / ((1.0 + phi) * l * l * l);
   Eigen::Matrix4d k;
-  k << 12.0, 6.0 * l, -12.0, 6.0 * l,                                  //
-      6.0 * l, (4.0 + phi) * l * l, -6.0 * l, (2.0 - phi) * l * l,     //
-      -12.0, -6.0 * l, 12.0, -6.0 * l,                                 //
+  k << 12.0, 6.0 * l, -12.0, 6.0 * l,                               //
+      6.0 * l, (4.0 + phi) * l * l, -6.0 * l, (2.0 - phi) * l * l,  //
+      -12.0, -6.0 * l, 12.0, -6.0 * l,                              //
       6.0 * l, (2.0 - phi) * l * l, -6.0 * l, (4.0 + phi) * l * l;
   return c * k;
 }

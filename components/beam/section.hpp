@@ -12,11 +12,11 @@ namespace mowersim::beam {
 
 // Section constants used by the Timoshenko beam element. SI units.
 struct SectionProperties {
-  double area = 0.0;              // A, m^2
-  double iy = 0.0;                // second moment about local y, integral of z^2 dA, m^4
-  double iz = 0.0;                // second moment about local z, integral of y^2 dA, m^4
-  double torsion_constant = 0.0;  // J (St Venant), m^4: torque = G J dtheta/dx
-  double polar_moment = 0.0;      // Ip = iy + iz, m^4: rotary inertia of the section per rho
+  double area = 0.0;                 // A, m^2
+  double iy = 0.0;                   // second moment about local y, integral of z^2 dA, m^4
+  double iz = 0.0;                   // second moment about local z, integral of y^2 dA, m^4
+  double torsion_constant = 0.0;     // J (St Venant), m^4: torque = G J dtheta/dx
+  double polar_moment = 0.0;         // Ip = iy + iz, m^4: rotary inertia of the section per rho
   double shear_coefficient_y = 0.0;  // kappa_y for a shear force along local y (x-y bending)
   double shear_coefficient_z = 0.0;  // kappa_z for a shear force along local z (x-z bending)
 };

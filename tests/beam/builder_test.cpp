@@ -66,8 +66,8 @@ TEST(BuildBeam, TotalMassIsDensityTimesVolume) {
 
 TEST(BuildBeam, RayleighDampingCombinesMassAndStiffness) {
   BeamProperties p = longeron();
-  p.rayleigh_alpha = 0.8;   // 1/s
-  p.rayleigh_beta = 2e-5;   // s
+  p.rayleigh_alpha = 0.8;  // 1/s
+  p.rayleigh_beta = 2e-5;  // s
   const core::StructuralModel model = build_beam(p, 12);
   const Eigen::MatrixXd expected =
       0.8 * Eigen::MatrixXd(model.mass) + 2e-5 * Eigen::MatrixXd(model.stiffness);

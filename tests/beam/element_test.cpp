@@ -78,7 +78,9 @@ TEST_P(PlaneMatrices, MassEqualsQuadratureOfInterdependentShapeFunctions) {
   const Eigen::Matrix4d mass = plane_mass(rho_a, rho_i, phi, l);
   EXPECT_LT((mass - reference).cwiseAbs().maxCoeff(),
             kMatrixRoundoff * reference.cwiseAbs().maxCoeff())
-      << "closed form\n" << mass << "\nquadrature\n" << reference;
+      << "closed form\n"
+      << mass << "\nquadrature\n"
+      << reference;
 }
 
 TEST_P(PlaneMatrices, StiffnessEqualsStrainEnergyOfInterdependentShapeFunctions) {
@@ -89,17 +91,19 @@ TEST_P(PlaneMatrices, StiffnessEqualsStrainEnergyOfInterdependentShapeFunctions)
   // 3 E I Phi L^2 b3^2 so that Phi = 0 needs no division.
   Eigen::Matrix4d shear = Eigen::Matrix4d::Zero();
   shear(3, 3) = 3.0 * ei * phi * l * l * l;  // integrated over the length
-  const Eigen::Matrix4d reference =
-      gauss4(l,
-             [&](double x) -> Eigen::Matrix4d {
-               const Eigen::RowVector4d b = shape.curvature_row(x) * shape.a_inverse;
-               return ei * b.transpose() * b;
-             }) +
-      shape.a_inverse.transpose() * shear * shape.a_inverse;
+  const Eigen::Matrix4d reference = gauss4(l,
+                                           [&](double x) -> Eigen::Matrix4d {
+                                             const Eigen::RowVector4d b =
+                                                 shape.curvature_row(x) * shape.a_inverse;
+                                             return ei * b.transpose() * b;
+                                           }) +
+                                    shape.a_inverse.transpose() * shear * shape.a_inverse;
   const Eigen::Matrix4d stiffness = plane_stiffness(ei, phi, l);
   EXPECT_LT((stiffness - reference).cwiseAbs().maxCoeff(),
             kMatrixRoundoff * reference.cwiseAbs().maxCoeff())
-      << "closed form\n" << stiffness << "\nenergy\n" << reference;
+      << "closed form\n"
+      << stiffness << "\nenergy\n"
+      << reference;
 }
 
 // Phi = 0 (Euler-Bernoulli limit), a slender element, the longeron element (~0.37 for the
@@ -133,14 +137,23 @@ TEST(TimoshenkoBeamElement, LocalAxesAreRightHandedAndFollowOrientation) {
 }
 
 TEST(TimoshenkoBeamElement, RejectsOrientationParallelToAxisAndCoincidentNodes) {
-  EXPECT_THAT([] { local_axes({0, 0, 1}, {0, 0, 2}); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("orientation")));
-  EXPECT_THAT([] { TimoshenkoBeamElement({1, 1, 1}, {1, 1, 1}, tube(), steel()); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("length = 0")));
+  EXPECT_THAT(
+      [] {
+        local_axes({0, 0, 1}, {0, 0, 2});
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("orientation")));
+  EXPECT_THAT(
+      [] {
+        TimoshenkoBeamElement({1, 1, 1}, {1, 1, 1}, tube(), steel());
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("length = 0")));
   Material bad = steel();
   bad.density = -1.0;
-  EXPECT_THAT([&] { TimoshenkoBeamElement({0, 0, 0}, {1, 0, 0}, tube(), bad); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("density = -1")));
+  EXPECT_THAT(
+      [&] {
+        TimoshenkoBeamElement({0, 0, 0}, {1, 0, 0}, tube(), bad);
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("density = -1")));
 }
 
 // A skewed element: arbitrary axis and orientation, so every block of T is exercised.

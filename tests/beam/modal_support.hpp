@@ -62,8 +62,8 @@ inline Modes solve_modes(const Eigen::MatrixXd& k, const Eigen::MatrixXd& m, dou
 }
 
 // ||K phi - omega^2 M phi|| / ||K phi|| of mode i (meaningful for flexible modes only).
-inline double eigen_residual(const Eigen::MatrixXd& k, const Eigen::MatrixXd& m,
-                             const Modes& modes, int i) {
+inline double eigen_residual(const Eigen::MatrixXd& k, const Eigen::MatrixXd& m, const Modes& modes,
+                             int i) {
   const Eigen::VectorXd phi = modes.shapes.col(i);
   const Eigen::VectorXd k_phi = k * phi;
   return (k_phi - modes.eigenvalues(i) * (m * phi)).norm() / k_phi.norm();

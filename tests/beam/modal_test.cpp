@@ -249,13 +249,14 @@ TEST_P(BendingFrequencies, SimplySupportedFrequenciesMatchClosedForm) {
   check(Support::kPinnedPinned);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    SlenderAndStocky, BendingFrequencies,
-    ::testing::Values(BendingCase{"SlenderVertical", 40.0, true},
-                      BendingCase{"SlenderLateral", 40.0, false},
-                      BendingCase{"StockyVertical", 5.0, true},
-                      BendingCase{"StockyLateral", 5.0, false}),
-    [](const ::testing::TestParamInfo<BendingCase>& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(SlenderAndStocky, BendingFrequencies,
+                         ::testing::Values(BendingCase{"SlenderVertical", 40.0, true},
+                                           BendingCase{"SlenderLateral", 40.0, false},
+                                           BendingCase{"StockyVertical", 5.0, true},
+                                           BendingCase{"StockyLateral", 5.0, false}),
+                         [](const ::testing::TestParamInfo<BendingCase>& info) {
+                           return std::string(info.param.name);
+                         });
 
 // ---------------------------------------------------------------------------------------------
 // Axial and torsional frequencies: free-free bar and shaft, omega_n = n pi / L sqrt(E / rho)
@@ -284,44 +285,50 @@ TEST(TimoshenkoBeam, AxialAndTorsionalFreeFreeFrequenciesMatchClosedForm) {
   for (int n = 1; n <= kModes; ++n) {
     const double axial_error = axial[n - 1] / (n * axial_omega_1(p)) - 1.0;
     const double torsion_error = torsion[n - 1] / (n * torsion_omega_1(p)) - 1.0;
-    std::printf("[ measured ] free-free n=%d: axial %.3f Hz error %+.3e, torsion %.3f Hz error "
-                "%+.3e\n",
-                n, n * axial_omega_1(p) / (2 * kPi), axial_error,
-                n * torsion_omega_1(p) / (2 * kPi), torsion_error);
+    std::printf(
+        "[ measured ] free-free n=%d: axial %.3f Hz error %+.3e, torsion %.3f Hz error "
+        "%+.3e\n",
+        n, n * axial_omega_1(p) / (2 * kPi), axial_error, n * torsion_omega_1(p) / (2 * kPi),
+        torsion_error);
     EXPECT_LT(std::abs(axial_error), kFrequencyTolerance) << "axial n = " << n;
     EXPECT_LT(std::abs(torsion_error), kFrequencyTolerance) << "torsion n = " << n;
   }
 }
 
 // ---------------------------------------------------------------------------------------------
-// Convergence. Theory: the element reproduces every static (homogeneous) solution, i.e. cubic
-// deflection and quadratic rotation with linear bending moment, so the energy-norm error of the
-// Rayleigh-Ritz approximation is O(h^2) and the eigenvalue error, the square of it, O(h^4); the
-// consistent mass keeps the frequency error positive (upper bound) and the same order.
-// Linear axial/torsion elements: energy error O(h), frequency error O(h^2).
+// Convergence. Theory: the element space holds every static solution of the element (cubic
+// deflection, quadratic rotation, linear bending moment, CONSTANT shear strain), so the
+// Rayleigh-Ritz eigenvalue error is the square of the energy-norm interpolation error.
+// Inertia loads q = rho A omega^2 w over an element of length h leave an error in the bending
+// curvature O(q h^2 / EI) (bending energy O(h^4)) and in the shear strain O(q h / kappa G A)
+// (shear energy O(h^2)). Hence
+//   e(h) = C2 h^2 + C4 h^4,  C2 proportional to the shear flexibility 1 / (kappa G A),
+// the observed order tends to 2 for every Timoshenko beam (faster for stocky ones, where C2
+// dominates from the start) and to 4 in the shear-rigid limit Phi = 0 (Rayleigh beam: Hermite
+// cubic plus rotary inertia, the classical O(h^4)). Linear axial/torsion elements: O(h^2).
+// All errors are positive: consistent mass gives upper bounds.
 
-// Observed orders log2(e(N)/e(2N)) of the first `modes` modes over the sweep; errors below
-// `floor` (where rounding of the eigen-solve starts to show) are not used.
 struct Sweep {
   std::vector<int> elements = {6, 12, 24, 48, 96};
-  std::vector<std::vector<double>> errors;  // [sweep index][mode]
+  std::vector<std::vector<double>> errors;  // [sweep index][mode], relative frequency error
 };
 
-void expect_order(const Sweep& sweep, const char* label, double order, double order_tolerance,
-                  double floor) {
+// Prints log2(e(N)/e(2N)) for every pair and mode; from pair `first_checked` on asserts it is
+// within `order_tolerance` of `order` wherever e(2N) > `floor` (below it, rounding in the
+// eigen-solve and in the reference start to show).
+void expect_order(const Sweep& sweep, const std::string& label, size_t first_checked, double order,
+                  double order_tolerance, double floor) {
   for (size_t s = 0; s + 1 < sweep.elements.size(); ++s) {
     for (size_t mode = 0; mode < sweep.errors[s].size(); ++mode) {
       const double coarse = sweep.errors[s][mode], fine = sweep.errors[s + 1][mode];
-      // Both errors positive (upper bounds) and falling.
-      EXPECT_GT(coarse, 0.0) << label << " N=" << sweep.elements[s] << " mode " << mode + 1;
-      EXPECT_GT(coarse, fine) << label << " N=" << sweep.elements[s] << " mode " << mode + 1;
       const double observed = std::log2(coarse / fine);
-      std::printf("[ measured ] %s mode %zu: N=%d err %.3e -> N=%d err %.3e, order %.3f\n", label,
-                  mode + 1, sweep.elements[s], coarse, sweep.elements[s + 1], fine, observed);
-      // Asymptotic range only: the 6-element mesh resolves mode 5 with barely more than one
-      // element per half wave, so the pair (6, 12) is checked for the first three modes.
-      const bool asymptotic = s > 0 || mode < 3;
-      if (fine > floor && asymptotic) {
+      std::printf("[ measured ] %s mode %zu: N=%d err %.3e -> N=%d err %.3e, order %.3f\n",
+                  label.c_str(), mode + 1, sweep.elements[s], coarse, sweep.elements[s + 1], fine,
+                  observed);
+      if (fine <= floor) continue;
+      EXPECT_GT(fine, 0.0) << label << " N=" << sweep.elements[s + 1] << " mode " << mode + 1;
+      EXPECT_GT(coarse, fine) << label << " N=" << sweep.elements[s] << " mode " << mode + 1;
+      if (s >= first_checked) {
         EXPECT_NEAR(observed, order, order_tolerance)
             << label << " N=" << sweep.elements[s] << " mode " << mode + 1;
       }
@@ -329,7 +336,7 @@ void expect_order(const Sweep& sweep, const char* label, double order, double or
   }
 }
 
-TEST(TimoshenkoBeam, BendingFrequencyErrorFallsAtFourthOrder) {
+TEST(TimoshenkoBeam, BendingFrequencyErrorFallsAtSecondOrder) {
   for (double slenderness : {40.0, 5.0}) {
     const BeamProperties p = beam_of_length(slenderness * kHeight);
     const Plane plane = plane_xz();
@@ -341,11 +348,53 @@ TEST(TimoshenkoBeam, BendingFrequencyErrorFallsAtFourthOrder) {
       for (int i = 0; i < kModes; ++i) errors.push_back(fe[i] / exact[i] - 1.0);
       sweep.errors.push_back(errors);
     }
-    // Order 4 +- 0.3: the observed orders approach 4 from the pre-asymptotic side; 1e-10 is
-    // ~100 x the rounding level of the inverted dense eigen-solve.
-    expect_order(sweep, slenderness > 10 ? "clamped-free L/h=40" : "clamped-free L/h=5", 4.0, 0.3,
-                 1e-10);
+    // From 24 -> 48 on: order 2 +- 0.1. The C4 h^4 contamination of the slender beam shifts the
+    // observed order by ~ 2 C4 h^2 / (C2 ln 2) (0.07 at 24 -> 48, 0.02 at 48 -> 96, measured);
+    // 1e-10 is ~100 x the rounding level of the inverted dense eigen-solve.
+    const std::string label =
+        std::string("clamped-free L/h=") + (slenderness > 10 ? "40" : "5") + " Timoshenko";
+    expect_order(sweep, label, 2, 2.0, 0.1, 1e-10);
   }
+}
+
+// Clamped-free beam of the x-z plane assembled in the test from the element's plane matrices
+// with Phi = 0 (no shear deformation, rotary inertia kept), n equal elements.
+std::vector<double> rayleigh_beam_frequencies(const BeamProperties& p, int n, int count) {
+  const double h = p.length / n;
+  const double rho = p.material.density;
+  const Eigen::Matrix4d ke = plane_stiffness(p.material.youngs_modulus * p.section.iy, 0.0, h);
+  const Eigen::Matrix4d me = plane_mass(rho * p.section.area, rho * p.section.iy, 0.0, h);
+  const int dofs = 2 * (n + 1);
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(dofs, dofs), m = Eigen::MatrixXd::Zero(dofs, dofs);
+  for (int e = 0; e < n; ++e) {
+    k.block<4, 4>(2 * e, 2 * e) += ke;
+    m.block<4, 4>(2 * e, 2 * e) += me;
+  }
+  const Eigen::MatrixXd kc = k.bottomRightCorner(dofs - 2, dofs - 2);  // clamp node 0
+  const Eigen::MatrixXd mc = m.bottomRightCorner(dofs - 2, dofs - 2);
+  const testing::Modes modes = testing::solve_modes(kc, mc, 0.0);
+  std::vector<double> omegas;
+  for (int i = 0; i < count; ++i) omegas.push_back(std::sqrt(modes.eigenvalues(i)));
+  return omegas;
+}
+
+TEST(TimoshenkoBeam, ShearRigidLimitConvergesAtFourthOrder) {
+  // Reference: the exact solver with kappa G scaled by 1e8, i.e. a Rayleigh beam up to a
+  // relative shear correction ~1e-8 * (shear correction of the real beam, < 1e-2 here) = 1e-10.
+  const BeamProperties p = beam_of_length(40 * kHeight);
+  TimoshenkoBeamData d = continuum(p, plane_xz());
+  d.shear_modulus *= 1e8;
+  const std::vector<double> exact =
+      testing::exact_frequencies(d, EndCondition::kClamped, EndCondition::kFree, kModes);
+  Sweep sweep;
+  for (int n : sweep.elements) {
+    const std::vector<double> fe = rayleigh_beam_frequencies(p, n, kModes);
+    std::vector<double> errors;
+    for (int i = 0; i < kModes; ++i) errors.push_back(fe[i] / exact[i] - 1.0);
+    sweep.errors.push_back(errors);
+  }
+  // Order 4 +- 0.25 from 12 -> 24 on, for errors above 1e-9 (10 x the reference's own error).
+  expect_order(sweep, "clamped-free L/h=40 Phi=0", 1, 4.0, 0.25, 1e-9);
 }
 
 TEST(TimoshenkoBeam, AxialFrequencyErrorFallsAtSecondOrder) {
@@ -357,7 +406,9 @@ TEST(TimoshenkoBeam, AxialFrequencyErrorFallsAtSecondOrder) {
     for (int i = 0; i < kModes; ++i) errors.push_back(fe[i] / ((i + 1) * axial_omega_1(p)) - 1.0);
     sweep.errors.push_back(errors);
   }
-  expect_order(sweep, "axial free-free", 2.0, 0.1, 1e-10);
+  // Order 2 +- 0.05 from 12 -> 24 on: the consistent linear bar's error is
+  // (n pi h / L)^2 / 24 + O(h^4); at 6 elements modes 4 and 5 are pre-asymptotic.
+  expect_order(sweep, "axial free-free", 1, 2.0, 0.05, 1e-10);
 }
 
 // ---------------------------------------------------------------------------------------------

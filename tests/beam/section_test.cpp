@@ -47,8 +47,8 @@ TEST(RectangularTube, TorsionConstantMatchesRoarkHollowRectangle) {
   // Roark's Formulas for Stress and Strain (7th ed., Table 10.7, hollow rectangle, walls t and
   // t1): K = 2 t t1 (a - t)^2 (b - t1)^2 / (a t + b t1 - t^2 - t1^2), a, b outer sides.
   const double a = kWidth, b = kHeight, t = kWall, t1 = kWall;
-  const double roark = 2 * t * t1 * std::pow(a - t, 2) * std::pow(b - t1, 2) /
-                       (a * t + b * t1 - t * t - t1 * t1);
+  const double roark =
+      2 * t * t1 * std::pow(a - t, 2) * std::pow(b - t1, 2) / (a * t + b * t1 - t * t - t1 * t1);
   EXPECT_NEAR(tube.torsion_constant(), roark, kRoundoff * roark);
   // A closed tube is far stiffer in torsion than its walls as open strips (sum b t^3 / 3).
   const double open_strips = (2 * (a - t) + 2 * (b - t)) * t * t * t / 3;
@@ -110,9 +110,9 @@ TEST(RectangularTube, RejectsInvalidDimensionsNamingTheParameter) {
   expect_tube_rejected(kWidth, nan, kWall, "height = nan");
   expect_tube_rejected(kWidth, kHeight, 0.0, "wall_thickness = 0");
   expect_tube_rejected(kWidth, kHeight, nan, "wall_thickness = nan");
-  expect_tube_rejected(kWidth, kHeight, 0.020, "wall_thickness = 0.02");   // = width / 2
+  expect_tube_rejected(kWidth, kHeight, 0.020, "wall_thickness = 0.02");  // = width / 2
   expect_tube_rejected(kWidth, kHeight, 0.020, "width / 2");
-  expect_tube_rejected(0.08, kHeight, 0.031, "height / 2");                // > height / 2
+  expect_tube_rejected(0.08, kHeight, 0.031, "height / 2");  // > height / 2
 }
 
 TEST(RectangularTube, RejectsPoissonRatioOutsideRange) {

@@ -66,8 +66,8 @@ double TimoshenkoBeamData::cutoff() const {
   return std::sqrt(shear_coefficient * shear_modulus * area / (density * second_moment));
 }
 
-double frequency_determinant(const TimoshenkoBeamData& beam, EndCondition left,
-                             EndCondition right, double omega) {
+double frequency_determinant(const TimoshenkoBeamData& beam, EndCondition left, EndCondition right,
+                             double omega) {
   const double rho = beam.density;
   const double e = beam.youngs_modulus;
   const double kg = beam.shear_coefficient * beam.shear_modulus;
@@ -87,8 +87,7 @@ double frequency_determinant(const TimoshenkoBeamData& beam, EndCondition left,
     basis_pair(s2_plus, k, x, states[0], states[1]);
     basis_pair(s2_minus, k, x, states[2], states[3]);
     for (int j = 0; j < 4; ++j) {
-      boundary_rows(end == 0 ? left : right, states[j], matrix(2 * end, j),
-                    matrix(2 * end + 1, j));
+      boundary_rows(end == 0 ? left : right, states[j], matrix(2 * end, j), matrix(2 * end + 1, j));
     }
   }
   // Equilibrate columns so the sign test is insensitive to the growth of cosh.
@@ -104,10 +103,10 @@ std::vector<double> exact_frequencies(const TimoshenkoBeamData& beam, EndConditi
   // Frequency scale: first clamped-free Euler-Bernoulli frequency, 1.8751^2 sqrt(EI/(rho A))/L^2.
   // Timoshenko frequencies lie below their Euler-Bernoulli counterparts, and the first
   // non-zero frequency of any of these end conditions is above 0.05 of this scale.
-  const double scale = 1.8751 * 1.8751 *
-                       std::sqrt(beam.youngs_modulus * beam.second_moment /
-                                 (beam.density * beam.area)) /
-                       (beam.length * beam.length);
+  const double scale =
+      1.8751 * 1.8751 *
+      std::sqrt(beam.youngs_modulus * beam.second_moment / (beam.density * beam.area)) /
+      (beam.length * beam.length);
   // Grid step: 1/2000 of the scale; the spacing of successive roots (both spectra) of the
   // beams tested is at least two orders of magnitude wider.
   const double step = scale / 2000.0;
@@ -149,7 +148,8 @@ std::vector<double> simply_supported_frequencies(const TimoshenkoBeamData& beam,
   for (int n = 1; n <= count; ++n) {
     const double q = n * pi / beam.length;
     const double qa = rho * rho / (e * kg);
-    const double qb = -(rho * (1.0 / kg + 1.0 / e) * q * q + rho * beam.area / (e * beam.second_moment));
+    const double qb =
+        -(rho * (1.0 / kg + 1.0 / e) * q * q + rho * beam.area / (e * beam.second_moment));
     const double qc = q * q * q * q;
     const double disc = std::sqrt(qb * qb - 4.0 * qa * qc);
     // Larger root directly, smaller one from the product of the roots (no cancellation).

@@ -43,8 +43,8 @@ enum class EndCondition {
 //   w = C,      psi = (s^2 + k) S
 //   w = s^2 S,  psi = (s^2 + k) C
 // so the determinant vanishes exactly at the natural frequencies and nowhere else.
-double frequency_determinant(const TimoshenkoBeamData& beam, EndCondition left,
-                             EndCondition right, double omega);
+double frequency_determinant(const TimoshenkoBeamData& beam, EndCondition left, EndCondition right,
+                             double omega);
 
 // The lowest `count` non-zero natural frequencies (rad/s, ascending, both spectra) for the
 // given end conditions: scans frequency_determinant for sign changes on a grid finer than the
