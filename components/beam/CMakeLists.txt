@@ -9,9 +9,9 @@ target_link_libraries(mowersim_beam PUBLIC Eigen3::Eigen)
 target_include_directories(mowersim_beam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_compile_features(mowersim_beam PUBLIC cxx_std_20)
 
-# Benchmark (bench/beam_bench.cpp, Google Benchmark from libbenchmark-dev). Not built from
-# here; to be wired from bench/ by the top level, for example:
+# Benchmark bench/beam_bench.cpp: plain std::chrono timing like bench/plate_bench.cpp, no
+# benchmark library; Spectra is header-only (/usr/include/Spectra). Not built from here; to be
+# wired from bench/ by the top level, for example:
 #
-#   find_package(benchmark REQUIRED)
 #   add_executable(beam_bench ${PROJECT_SOURCE_DIR}/bench/beam_bench.cpp)
-#   target_link_libraries(beam_bench PRIVATE mowersim_beam benchmark::benchmark)
+#   target_link_libraries(beam_bench PRIVATE mowersim_beam)
