@@ -106,9 +106,11 @@ TEST_P(PlaneMatrices, StiffnessEqualsStrainEnergyOfInterdependentShapeFunctions)
       << reference;
 }
 
-// Phi = 0 (Euler-Bernoulli limit), a slender element, the longeron element (~0.37 for the
-// 60 mm tube at 33 mm), and a very stocky one.
-INSTANTIATE_TEST_SUITE_P(ShearParameters, PlaneMatrices, ::testing::Values(0.0, 0.05, 0.37, 3.2));
+// Phi = 0 (Euler-Bernoulli limit), slender and moderate elements, the longeron element (24.65:
+// the 40 x 60 x 3 mm tube, x-z plane, at 33 mm, shorter than the section is high) and the
+// 48-element L/h = 5 test beam (687).
+INSTANTIATE_TEST_SUITE_P(ShearParameters, PlaneMatrices,
+                         ::testing::Values(0.0, 0.05, 3.2, 24.65, 687.0));
 
 TEST(TimoshenkoBeamElement, ShearParameterFollowsDefinition) {
   const SectionProperties s = tube();

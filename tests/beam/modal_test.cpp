@@ -258,6 +258,30 @@ INSTANTIATE_TEST_SUITE_P(SlenderAndStocky, BendingFrequencies,
                            return std::string(info.param.name);
                          });
 
+TEST(TimoshenkoBeam, StockyBeamSecondSpectrumMatchesExactSolution) {
+  // L/h = 5, x-z plane: the cut-off omega_c / 2 pi = 17.4 kHz lies between modes 4 and 5
+  // (free-free) and modes 5 and 6 (clamped-free). Modes up to 8 per end condition, i.e. three
+  // or four above the cut-off, with the same 0.5 % requirement at 48 elements.
+  const BeamProperties p = beam_of_length(5 * kHeight);
+  const Plane plane = plane_xz();
+  const double cutoff = continuum(p, plane).cutoff();
+  for (Support support : {Support::kFreeFree, Support::kClampedFree}) {
+    const int count = 8;
+    const std::vector<double> fe = fe_bending(p, plane, support, 48, count);
+    const std::vector<double> exact = exact_bending(p, plane, support, count);
+    int above = 0;
+    for (int i = 0; i < count; ++i) {
+      const double error = fe[i] / exact[i] - 1.0;
+      above += exact[i] > cutoff;
+      std::printf("[ measured ] L/h=5 x-z %s mode %d: exact %.3f Hz, FE %.3f Hz, error %+.3e%s\n",
+                  support_name(support), i + 1, exact[i] / (2 * kPi), fe[i] / (2 * kPi), error,
+                  exact[i] > cutoff ? " (above cut-off)" : "");
+      EXPECT_LT(std::abs(error), kFrequencyTolerance) << support_name(support) << " " << i + 1;
+    }
+    EXPECT_GE(above, 3) << "the comparison must reach the second spectrum";
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Axial and torsional frequencies: free-free bar and shaft, omega_n = n pi / L sqrt(E / rho)
 // and n pi / L sqrt(G J / (rho Ip)).
