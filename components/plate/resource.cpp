@@ -232,7 +232,8 @@ ReducedResource read_resource(const std::string& dir) {
     }
   }
   const json& units = field(meta, "units", where, "");
-  for (const auto& [key, value] : units_json().items()) {
+  const json si_units = units_json();  // keep alive: items() refers to it
+  for (const auto& [key, value] : si_units.items()) {
     if (get_string(units, key, where, "units.") != value.get<std::string>()) {
       throw ResourceError(where + ": field 'units." + key + "' must be \"" +
                           value.get<std::string>() + "\" (SI only)");

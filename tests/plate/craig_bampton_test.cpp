@@ -15,8 +15,8 @@ namespace {
 
 Eigen::VectorXd dense_generalized_eigenvalues(const core::SparseMatrix& k,
                                               const core::SparseMatrix& m) {
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(Eigen::MatrixXd(k),
-                                                                Eigen::MatrixXd(m));
+  const Eigen::MatrixXd kd(k), md(m);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(kd, md);
   return eig.eigenvalues();
 }
 
@@ -76,11 +76,11 @@ TEST(CraigBampton, ClampedInterfaceFrequenciesEqualRetainedNormalModes) {
   const Eigen::VectorXd ref = dense_generalized_eigenvalues(
       restrict_dofs(r.full.stiffness, interior), restrict_dofs(r.full.mass, interior));
   // Reduced model with the interface clamped: the modal block.
-  const int nb = 6 * static_cast<int>(r.interface.size());
   const Eigen::MatrixXd k_r(r.reduction.reduced.stiffness);
   const Eigen::MatrixXd m_r(r.reduction.reduced.mass);
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> clamped(
-      k_r.bottomRightCorner(num_modes, num_modes), m_r.bottomRightCorner(num_modes, num_modes));
+  const Eigen::MatrixXd k_mm = k_r.bottomRightCorner(num_modes, num_modes);
+  const Eigen::MatrixXd m_mm = m_r.bottomRightCorner(num_modes, num_modes);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> clamped(k_mm, m_mm);
   for (int k = 0; k < num_modes; ++k) {
     // Lanczos vs dense LAPACK-style solver: agreement to 1e-9 relative (both converged to
     // round-off; 1e-9 allows the conditioning of K_ii).
@@ -107,11 +107,15 @@ TEST(CraigBampton, BasisProjectsFullMatricesAndModesSatisfyTheirEigenEquation) {
     for (int d = 0; d < 6; ++d) boundary[6 * p.node + d] = 1;
   const int nb = 6 * static_cast<int>(r.interface.size());
   const Eigen::MatrixXd kt = k * t;
+  // Scale of each residual row: sum_j |K_ij t_j| + omega^2 sum_j |M_ij t_j|, the size of the
+  // terms that cancel (so the ratio measures round-off and solver error, not units).
+  const Eigen::MatrixXd k_abs_t = k.cwiseAbs() * t.cwiseAbs();
+  const Eigen::MatrixXd m_abs_t = m.cwiseAbs() * t.cwiseAbs();
   for (int j = 0; j < nb + num_modes; ++j) {
     const double omega2 = j < nb ? 0.0 : r.reduction.fixed_interface_omega2(j - nb);
     // Residual of K phi - omega^2 M phi on interior rows (interface rows carry reactions).
     const Eigen::VectorXd res = kt.col(j) - omega2 * (m * t.col(j));
-    const Eigen::VectorXd scale = kt.col(j).cwiseAbs() + omega2 * (m * t.col(j)).cwiseAbs();
+    const Eigen::VectorXd scale = k_abs_t.col(j) + omega2 * m_abs_t.col(j);
     double num = 0.0, den = 0.0;
     for (int i = 0; i < r.full.num_dofs(); ++i) {
       if (boundary[i]) continue;

@@ -50,7 +50,8 @@ TEST(PlateMesh, ValidateNamesTheBadField) {
   s.nx = 0;
   EXPECT_THROW(generate_mesh(s), std::invalid_argument);
   s = PlateSpec{};
-  s.regions = {rectangle_region("a", {0.5, 0.5}, 0.1, 0.1), rectangle_region("a", {0.2, 0.2}, 0.1, 0.1)};
+  s.regions = {rectangle_region("a", {0.5, 0.5}, 0.1, 0.1),
+               rectangle_region("a", {0.2, 0.2}, 0.1, 0.1)};
   try {
     generate_mesh(s);
     FAIL() << "duplicate region accepted";

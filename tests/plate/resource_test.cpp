@@ -1,5 +1,7 @@
 // Resource folder: write/read round trip, refusal of corrupt or inconsistent files with a
 // message naming the file (and line), and loading of a user's own hand-written model.
+#include "components/plate/resource.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -7,7 +9,6 @@
 #include <sstream>
 
 #include "components/plate/plate_model.hpp"
-#include "components/plate/resource.hpp"
 
 namespace mowersim::plate {
 namespace {
@@ -19,7 +20,8 @@ class TempDir {
  public:
   explicit TempDir(const std::string& name)
       : path_(fs::temp_directory_path() /
-              ("mowersim_plate_" + name + "_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()))) {
+              ("mowersim_plate_" + name + "_" +
+               std::to_string(::testing::UnitTest::GetInstance()->random_seed()))) {
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
@@ -160,6 +162,7 @@ TEST_F(CorruptResource, MissingOrWrongMetadataFieldsAreRefused) {
 
   meta = nlohmann::json::parse(original);
   meta["reduction"]["num_modes"] = 9;  // inconsistent with num_dofs and the matrices
+  meta["reduction"].erase("fixed_interface_frequencies_hz");
   spit(dir_ / "metadata.json", meta.dump(2));
   expect_refused(dir_.str(), {"metadata.json", "num_dofs"});
 
@@ -181,10 +184,10 @@ TEST(Resource, UsersOwnHandWrittenModelLoadsTheSameWay) {
   TempDir dir("user");
   std::string m = "%%MatrixMarket matrix array real symmetric\n% user mass\n7 7\n";
   for (int j = 0; j < 7; ++j)
-    for (int i = j; i < 7; ++i) m += (i == j ? "2.0" : (i == 6 && j == 2 ? "0.5" : "0")) + std::string("\n");
+    for (int i = j; i < 7; ++i)
+      m += (i == j ? "2.0" : (i == 6 && j == 2 ? "0.5" : "0")) + std::string("\n");
   spit(dir / "mass.mtx", m);
-  spit(dir / "stiff.mtx",
-       "%%MatrixMarket matrix coordinate real general\n7 7 1\n7 7 3.9e5\n");
+  spit(dir / "stiff.mtx", "%%MatrixMarket matrix coordinate real general\n7 7 1\n7 7 3.9e5\n");
   spit(dir / "metadata.json", R"({
     "format": "mowersim-reduced-structure", "format_version": 1,
     "reduction": {"method": "user", "num_modes": 1},
