@@ -6,6 +6,7 @@ target_link_libraries(mowersim_import PUBLIC pugixml::pugixml PkgConfig::LIBZIP 
 
 add_library(mowersim_analysis STATIC analysis/free_decay.cpp io/atomic_file.cpp)
 target_link_libraries(mowersim_analysis PUBLIC Eigen3::Eigen)
+target_include_directories(mowersim_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_executable(mowersim cli/main.cpp cli/demo.cpp)
 target_link_libraries(mowersim PRIVATE mowersim_import mowersim_analysis CLI11::CLI11)

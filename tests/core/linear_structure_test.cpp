@@ -1,0 +1,84 @@
+// The exact modal co-simulation step of LinearStructureModel against an independent reference:
+// the matrix exponential of the whole first-order system (Eigen's expm of the augmented matrix).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "components/core/linear_structure.hpp"
+
+namespace mowersim::core {
+namespace {
+
+// Three masses in a chain on springs to ground and between them, Rayleigh damping, one port
+// at the middle mass. Enough to exercise coupled modes and a proportional C.
+class Chain : public LinearStructureModel {
+ public:
+  Chain(double alpha, double beta, bool proportional) : alpha_(alpha), beta_(beta), prop_(proportional) {
+    ports_.resize(1);
+    ports_[0].name = "p";
+  }
+  void declare(VariableTable& t) override {
+    declare_structure(t, {"a", "b", "c"}, {"m", "m", "m"}, ports_, {"the middle mass"}, true);
+  }
+  void setup(const ModelContext&) override {
+    Eigen::Matrix3d m = Eigen::Vector3d(2.0, 1.0, 3.0).asDiagonal();
+    Eigen::Matrix3d k;
+    k << 3e3, -1e3, 0, -1e3, 2e3, -1e3, 0, -1e3, 1.5e3;
+    Eigen::Matrix3d c = alpha_ * m + beta_ * k;
+    if (!prop_) c(0, 0) += 5.0;  // breaks proportionality
+    StructuralModel s;
+    s.mass = m.sparseView();
+    s.stiffness = k.sparseView();
+    s.damping = c.sparseView();
+    SparseMatrix t(6, 3);
+    t.insert(2, 1) = 1.0;  // port z follows DOF b
+    assemble(std::move(s), {t}, 9.81);
+  }
+  std::vector<Port> ports_;
+  double alpha_, beta_;
+  bool prop_;
+};
+
+Eigen::VectorXd expm_reference(const Model& model, int nx, int nu, const Eigen::VectorXd& x0,
+                               const Eigen::VectorXd& u, double h) {
+  const Eigen::SparseMatrix<double> j = model.jacobian(0, x0, u);
+  const Eigen::MatrixXd a = Eigen::MatrixXd(j).topLeftCorner(nx, nx);
+  Eigen::VectorXd f0(nx);
+  model.derivatives(0, Eigen::VectorXd::Zero(nx), u, f0);  // B u + gravity
+  Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(nx + 1, nx + 1);
+  aug.topLeftCorner(nx, nx) = a;
+  aug.topRightCorner(nx, 1) = f0;
+  const Eigen::MatrixXd e = (aug * h).exp();
+  return e.topLeftCorner(nx, nx) * x0 + e.topRightCorner(nx, 1);
+}
+
+TEST(LinearStructureModel, ExactStepEqualsMatrixExponentialOfTheWholeSystem) {
+  Chain chain(0.5, 2e-4, true);
+  VariableTable t;
+  chain.declare(t);
+  chain.setup({});
+  Eigen::VectorXd x(6);
+  x << 1e-3, -2e-3, 5e-4, 0.01, 0.0, -0.02;
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(6);
+  u[2] = 40.0;
+  for (double h : {1e-3, 0.05, 0.7}) {
+    Eigen::VectorXd xe = x;
+    ASSERT_TRUE(chain.advance_exact(h, u, xe));
+    const Eigen::VectorXd ref = expm_reference(chain, 6, 6, x, u, h);
+    // Both are exact; the difference is rounding in the eigen-decomposition and expm.
+    EXPECT_LE((xe - ref).cwiseAbs().maxCoeff(), 1e-11 * ref.cwiseAbs().maxCoeff()) << "h = " << h;
+  }
+}
+
+TEST(LinearStructureModel, NonProportionalDampingHasNoExactStep) {
+  Chain chain(0.5, 2e-4, false);
+  VariableTable t;
+  chain.declare(t);
+  chain.setup({});
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(6);
+  EXPECT_FALSE(chain.advance_exact(1e-3, Eigen::VectorXd::Zero(6), x));
+}
+
+}  // namespace
+}  // namespace mowersim::core
