@@ -42,7 +42,12 @@ core::StructuralModel assemble(const PlateSpec& spec, const PlateMesh& mesh) {
   model.dof_names.reserve(n_dofs);
   for (std::size_t n = 0; n < mesh.nodes.size(); ++n) {
     for (int i = 0; i < 6; ++i) {
-      model.dof_names.push_back("n" + std::to_string(n) + "." + kDofSuffix[i]);
+      // Appended piecewise: GCC 12 gives a false -Wrestrict for "n" + std::to_string(n) + ...
+      std::string name = "n";
+      name += std::to_string(n);
+      name += '.';
+      name += kDofSuffix[i];
+      model.dof_names.push_back(std::move(name));
     }
   }
   return model;

@@ -35,11 +35,16 @@ TEST(CraigBampton, FreeInterfaceFrequenciesMatchFullModelAndErrorFallsWithModes)
   const Modes full_modes = solve_modes(full.stiffness, full.mass, 16, -10.0);
   // Independent check of the reference eigenpairs (threshold as in plate_fe_test).
   EXPECT_LT(max_relative_residual(full.stiffness, full.mass, full_modes, 6), 1e-6);
+  // One reduction with 40 modes; the model with n < 40 modes is its leading
+  // (120 + n) x (120 + n) block, because the modes are ordered by frequency and K_bm = 0.
+  const PlateReduction r = reduce_plate(spec, 40);
+  const Eigen::MatrixXd k40(r.reduction.reduced.stiffness), m40(r.reduction.reduced.mass);
   std::vector<double> worst_errors;
   for (int num_modes : {10, 20, 30, 40}) {
-    const PlateReduction r = reduce_plate(spec, num_modes);
-    const Eigen::VectorXd w2 =
-        dense_generalized_eigenvalues(r.reduction.reduced.stiffness, r.reduction.reduced.mass);
+    const int nr = 120 + num_modes;
+    const Eigen::MatrixXd k_n = k40.topLeftCorner(nr, nr), m_n = m40.topLeftCorner(nr, nr);
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> eig(k_n, m_n);
+    const Eigen::VectorXd w2 = eig.eigenvalues();
     // Six rigid-body modes survive the reduction (constraint modes span them exactly).
     EXPECT_LT(std::abs(w2(5)), 1e-6 * w2(6)) << num_modes << " modes";
     double worst = 0.0;

@@ -100,8 +100,12 @@ TEST(Mtr122Plate, HasTwentyRegionsOnDistinctNodesNearTheirCentroids) {
   EXPECT_EQ(nodes.size(), 20u);
   // Weld nodes lie on the longeron axes (y = +-0.30 m in vehicle coordinates).
   for (const auto& p : points) {
-    if (p.region.rfind("weld_L", 0) == 0) EXPECT_NEAR(mesh.nodes[p.node].y(), 0.30, 1e-12);
-    if (p.region.rfind("weld_R", 0) == 0) EXPECT_NEAR(mesh.nodes[p.node].y(), -0.30, 1e-12);
+    if (p.region.rfind("weld_L", 0) == 0) {
+      EXPECT_NEAR(mesh.nodes[p.node].y(), 0.30, 1e-12);
+    }
+    if (p.region.rfind("weld_R", 0) == 0) {
+      EXPECT_NEAR(mesh.nodes[p.node].y(), -0.30, 1e-12);
+    }
   }
 }
 
