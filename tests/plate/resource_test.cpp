@@ -212,6 +212,23 @@ TEST(Resource, UsersOwnHandWrittenModelLoadsTheSameWay) {
   EXPECT_EQ(Eigen::MatrixXd(r2.model.mass), Eigen::MatrixXd(r.model.mass));
 }
 
+TEST(Resource, DefaultMtr122ResourceIsWrittenAndReadBack) {
+  TempDir dir("mtr122");
+  make_mtr122_resource(dir.str(), kMtr122DefaultModes);
+  const ReducedResource r = read_resource(dir.str());
+  EXPECT_EQ(r.model.num_dofs(), 6 * 20 + kMtr122DefaultModes);
+  EXPECT_EQ(r.interface.front().region, "weld_L1");
+  EXPECT_EQ(r.interface.back().region, "bolt_FL");
+  // First fixed-interface mode of the default plate (docs/plate.md: 109.9 Hz), to 0.1 Hz.
+  EXPECT_NEAR(r.mode_frequencies_hz.front(), 109.9, 0.1);
+  // Total mass: the rigid vertical translation of all interface nodes, u = sum of uz unit
+  // vectors, gives u^T M u = plate mass rho t (A - opening) = 7850 * 0.004 * (0.72 * 0.64 -
+  // 0.12 * 0.12) = 14.017 kg (Guyan block carries the full rigid-body mass exactly).
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(r.model.num_dofs());
+  for (int n = 0; n < 20; ++n) u(6 * n + 2) = 1.0;
+  EXPECT_NEAR(u.dot(r.model.mass * u), 7850.0 * 0.004 * (0.72 * 0.64 - 0.12 * 0.12), 1e-9);
+}
+
 TEST(MatrixMarket, RefusesEntriesAboveTheDiagonalOfSymmetricFilesAndDuplicates) {
   TempDir dir("mm");
   spit(dir / "a.mtx", "%%MatrixMarket matrix coordinate real symmetric\n2 2 2\n1 1 1\n1 2 3\n");
