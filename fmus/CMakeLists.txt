@@ -8,17 +8,19 @@ target_link_libraries(mowersim_fmi_runtime PUBLIC mowersim_core
   SUNDIALS::nvecserial_static SUNDIALS::generic_static)
 
 set(MOWERSIM_FMU_NAMES "" CACHE INTERNAL "")
+set(MOWERSIM_DESCRIBED_FMUS "" CACHE INTERNAL "")
 
 # mowersim_add_fmu(<Name> BINDING <file> LIBS <libs> [RESOURCES_DIR <dir> RESOURCES_DEPENDS <t>])
 # Builds <Name>_describe (writes modelDescription.xml and the GUID source), the shared object
 # <Name>.so exporting only fmi2* symbols, and packs build/fmus/<Name>.fmu.
 function(mowersim_add_fmu NAME)
-  cmake_parse_arguments(ARG "" "BINDING;RESOURCES_DIR" "LIBS;RESOURCES_DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "NO_DESCRIPTION_CHECK" "BINDING;RESOURCES_DIR" "LIBS;RESOURCES_DEPENDS;DEFINITIONS" ${ARGN})
   set(stage ${MOWERSIM_FMU_DIR}/${NAME})
   set(guid_cpp ${CMAKE_CURRENT_BINARY_DIR}/${NAME}_guid.cpp)
 
   add_executable(${NAME}_describe adapter/describe_main.cpp ${ARG_BINDING})
   target_link_libraries(${NAME}_describe PRIVATE mowersim_fmi_description ${ARG_LIBS})
+  target_compile_definitions(${NAME}_describe PRIVATE ${ARG_DEFINITIONS})
   set_target_properties(${NAME}_describe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
   add_custom_command(
     OUTPUT ${stage}/modelDescription.xml ${guid_cpp}
@@ -29,6 +31,7 @@ function(mowersim_add_fmu NAME)
 
   add_library(${NAME} SHARED adapter/fmi2_export.cpp ${ARG_BINDING} ${guid_cpp})
   target_link_libraries(${NAME} PRIVATE mowersim_fmi_runtime ${ARG_LIBS})
+  target_compile_definitions(${NAME} PRIVATE ${ARG_DEFINITIONS})
   set_target_properties(${NAME} PROPERTIES PREFIX "" OUTPUT_NAME ${NAME}
     LIBRARY_OUTPUT_DIRECTORY ${stage}/binaries/linux64
     LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fmi2.map
@@ -56,23 +59,36 @@ function(mowersim_add_fmu NAME)
   add_custom_target(${NAME}_fmu ALL DEPENDS ${MOWERSIM_FMU_DIR}/${NAME}.fmu)
 
   # One source of truth: the committed modelDescriptions/<Name>.xml must equal the generated one.
-  add_test(NAME ModelDescription.${NAME}MatchesVariableTable
-    COMMAND ${CMAKE_COMMAND} -E compare_files
-      ${PROJECT_SOURCE_DIR}/modelDescriptions/${NAME}.xml ${stage}/modelDescription.xml)
+  if(NOT ARG_NO_DESCRIPTION_CHECK)
+    add_test(NAME ModelDescription.${NAME}MatchesVariableTable
+      COMMAND ${CMAKE_COMMAND} -E compare_files
+        ${PROJECT_SOURCE_DIR}/modelDescriptions/${NAME}.xml ${stage}/modelDescription.xml)
+    set(MOWERSIM_DESCRIBED_FMUS ${MOWERSIM_DESCRIBED_FMUS} ${NAME} CACHE INTERNAL "")
+  endif()
   set(MOWERSIM_FMU_NAMES ${MOWERSIM_FMU_NAMES} ${NAME} CACHE INTERNAL "")
 endfunction()
 
 mowersim_add_fmu(Tire BINDING bindings/tire.cpp LIBS mowersim_tire)
 mowersim_add_fmu(RigidBody BINDING bindings/rigid_body.cpp LIBS mowersim_rigid_body)
+mowersim_add_fmu(TimoshenkoBeam BINDING bindings/timoshenko_beam.cpp LIBS mowersim_beam)
+
+# Beam FMUs with other element counts: -DMOWERSIM_EXTRA_BEAM_ELEMENTS="6;24" builds
+# build/fmus/TimoshenkoBeam6.fmu and TimoshenkoBeam24.fmu (docs/fmus.md).
+set(MOWERSIM_EXTRA_BEAM_ELEMENTS "" CACHE STRING "Element counts of extra TimoshenkoBeam FMUs")
+foreach(n ${MOWERSIM_EXTRA_BEAM_ELEMENTS})
+  mowersim_add_fmu(TimoshenkoBeam${n} BINDING bindings/timoshenko_beam.cpp LIBS mowersim_beam
+    DEFINITIONS MOWERSIM_BEAM_ELEMENTS=${n} MOWERSIM_BEAM_IDENTIFIER="TimoshenkoBeam${n}"
+    NO_DESCRIPTION_CHECK)
+endforeach()
 
 # cmake --build build --target update_model_descriptions: copy the generated descriptions
 # into modelDescriptions/ (after a deliberate change of a variable table).
 set(copies "")
-foreach(n ${MOWERSIM_FMU_NAMES})
+foreach(n ${MOWERSIM_DESCRIBED_FMUS})
   list(APPEND copies COMMAND ${CMAKE_COMMAND} -E copy ${MOWERSIM_FMU_DIR}/${n}/modelDescription.xml
        ${PROJECT_SOURCE_DIR}/modelDescriptions/${n}.xml)
 endforeach()
 add_custom_target(update_model_descriptions ${copies} VERBATIM)
-foreach(n ${MOWERSIM_FMU_NAMES})
+foreach(n ${MOWERSIM_DESCRIBED_FMUS})
   add_dependencies(update_model_descriptions ${n}_fmu)
 endforeach()

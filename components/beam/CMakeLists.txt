@@ -3,8 +3,9 @@ add_library(mowersim_beam STATIC
   section.cpp
   element.cpp
   builder.cpp
+  beam_model.cpp
 )
-target_link_libraries(mowersim_beam PUBLIC Eigen3::Eigen)
+target_link_libraries(mowersim_beam PUBLIC Eigen3::Eigen mowersim_core)
 # Repository root, so that "components/beam/section.hpp" resolves for every consumer.
 target_include_directories(mowersim_beam PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 target_compile_features(mowersim_beam PUBLIC cxx_std_20)

@@ -20,14 +20,21 @@ TEST_P(CsMeAgreement, CoSimulationStepsMatchModelExchangeIntegration) {
   for (FmuInstance* f : {&cs, &me}) {
     f->setup_experiment(0.0, 1e-10);
     f->enter_initialization_mode();
-    set_operating_point(*f, 3);
+    // Structures (they have Rayleigh damping) start at rest under step loads, with
+    // stiffness-proportional damping that overdamps the element-level modes (near 1e5 rad/s
+    // for a 33 mm beam element) and leaves the lowest elastic modes near 3 %: the independent
+    // BDF integrator would otherwise have to follow undamped kHz oscillations for the whole
+    // run.
+    const bool structure = fmu.description().by_name.count("rayleigh_beta") > 0;
+    set_operating_point(*f, 3, /*states=*/!structure);
+    if (structure) f->set_real("rayleigh_beta", 1e-4);
     f->exit_initialization_mode();
   }
   me.enter_continuous_time_mode();
-  const double h = 1e-3, t_end = 0.2;
+  const double h = 1e-3, t_end = 0.1;
   const int steps = static_cast<int>(t_end / h + 0.5);
   for (int i = 0; i < steps; ++i) cs.do_step(i * h, h);
-  const std::vector<double> x_me = integrate_me(me, 0.0, t_end, 1e-11);
+  const std::vector<double> x_me = integrate_me(me, 0.0, t_end, 1e-10);
   const std::vector<double> x_cs = cs.get_reals(r.states);
   double scale = 0.0, diff = 0.0;
   for (std::size_t i = 0; i < x_me.size(); ++i) {

@@ -38,13 +38,15 @@ TEST_P(EveryFmu, DirectionalDerivativesEqualFiniteDifferences) {
   std::vector<double> x = me.states();
   std::vector<double> u = me.get_reals(r.inputs);
   const std::size_t nx = x.size();
-  // Relative tolerance of the issue; the step is small against the operating point so the
-  // tire stays on one side of its kink.
+  // Relative tolerance of the issue.
   const double tol = 1e-6;
   for (std::size_t c = 0; c < nx + u.size(); ++c) {
     double& slot = c < nx ? x[c] : u[c - nx];
     const double base = slot;
-    const double h = 1e-7 * std::max(1.0, std::abs(base));
+    // States: a small step keeps the tire on one side of its contact kink. Inputs enter every
+    // mowersim model linearly, so their step can be large (100 N or N m), which keeps the
+    // rounding of the large state-driven part of f (stiff beam modes) out of the quotient.
+    const double h = c < nx ? 1e-7 * std::max(1.0, std::abs(base)) : 100.0;
     auto at = [&](double v) {
       slot = v;
       if (c < nx) me.set_states(x); else me.set_reals(r.inputs, u);

@@ -63,6 +63,7 @@ namespace {
 struct MeData {
   import::FmuInstance* fmu;
   int n;
+  Roles roles;
 };
 int me_rhs(realtype t, N_Vector y, N_Vector ydot, void* data) {
   auto* d = static_cast<MeData*>(data);
@@ -71,6 +72,23 @@ int me_rhs(realtype t, N_Vector y, N_Vector ydot, void* data) {
     d->fmu->set_states(std::vector<double>(N_VGetArrayPointer(y), N_VGetArrayPointer(y) + d->n));
     const std::vector<double> dx = d->fmu->derivatives();
     std::copy(dx.begin(), dx.end(), N_VGetArrayPointer(ydot));
+    return 0;
+  } catch (...) {
+    return -1;
+  }
+}
+// Newton matrix from the FMU's directional derivatives (the solution's accuracy does not depend
+// on it, only the cost of reaching it).
+int me_jacobian(realtype t, N_Vector y, N_Vector, SUNMatrix j, void* data, N_Vector, N_Vector,
+                N_Vector) {
+  auto* d = static_cast<MeData*>(data);
+  try {
+    d->fmu->set_time(t);
+    d->fmu->set_states(std::vector<double>(N_VGetArrayPointer(y), N_VGetArrayPointer(y) + d->n));
+    for (int c = 0; c < d->n; ++c) {
+      const auto col = d->fmu->directional_derivative(d->roles.derivatives, {d->roles.states[c]}, {1.0});
+      for (int r = 0; r < d->n; ++r) SM_ELEMENT_D(j, r, c) = col[r];
+    }
     return 0;
   } catch (...) {
     return -1;
@@ -88,11 +106,12 @@ std::vector<double> integrate_me(import::FmuInstance& me, double t0, double t1, 
   SUNMatrix a = SUNDenseMatrix(n, n, ctx);
   SUNLinearSolver ls = SUNLinSol_Dense(y, a, ctx);
   void* mem = CVodeCreate(CV_BDF, ctx);
-  MeData data{&me, n};
+  MeData data{&me, n, roles_of(me.fmu().description())};
   CVodeInit(mem, me_rhs, t0, y);
   CVodeSetUserData(mem, &data);
   CVodeSStolerances(mem, rtol, rtol * 1e-4);
   CVodeSetLinearSolver(mem, ls, a);
+  CVodeSetJacFn(mem, me_jacobian);
   CVodeSetMaxNumSteps(mem, 1000000);
   CVodeSetStopTime(mem, t1);
   double t = t0;

@@ -27,8 +27,8 @@ struct Roles {
 Roles roles_of(const import::ModelDescription& md);
 
 // Integrates an ME instance (in continuous-time mode) from t0 to t1 with its inputs as set, by
-// SUNDIALS CVODE (BDF, dense, difference-quotient Jacobian: independent of the FMU's own
-// Jacobian and stepping code), relative tolerance rtol; fires no events. Returns the states.
+// SUNDIALS CVODE (BDF, dense Newton matrix from directional derivatives: independent of the
+// FMU's own stepping code), relative tolerance rtol; fires no events. Returns the states.
 std::vector<double> integrate_me(import::FmuInstance& me, double t0, double t1, double rtol);
 
 // Dense Jacobian d[der; outputs]/d[states; inputs] from directional derivatives, one column per
