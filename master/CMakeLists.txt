@@ -14,3 +14,6 @@ target_link_libraries(mowersim PRIVATE mowersim_import mowersim_analysis CLI11::
 foreach(n ${MOWERSIM_FMU_NAMES})
   add_dependencies(mowersim ${n}_fmu)
 endforeach()
+
+add_subdirectory(system)
+add_subdirectory(coupling)
