@@ -11,7 +11,8 @@ namespace mowersim::fmu {
 struct Binding {
   const char* identifier;
   const char* description;
-  std::unique_ptr<core::Model> (*create)();
+  // Makes the model; `context.resource_dir` is the FMU's resources folder (may be empty).
+  std::unique_ptr<core::Model> (*create)(const core::ModelContext& context);
 };
 
 extern const Binding kBinding;

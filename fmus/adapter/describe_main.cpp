@@ -14,10 +14,11 @@ int main(int argc, char** argv) {
   }
   try {
     using namespace mowersim;
-    auto model = fmu::kBinding.create();
+    const core::ModelContext context{argc > 3 ? argv[3] : ""};
+    auto model = fmu::kBinding.create(context);
     core::VariableTable table;
     model->declare(table);
-    model->setup(core::ModelContext{argc > 3 ? argv[3] : ""});
+    model->setup(context);
     const std::string xml = fmu::model_description_xml(
         {fmu::kBinding.identifier, fmu::kBinding.description}, *model, table);
     auto write = [](const std::string& path, const std::string& text) {

@@ -70,7 +70,7 @@ Instance::Instance(std::string name, fmi2Type type, std::string resource_dir,
       logging_on_(logging_on),
       log_events_(logging_on),
       log_warnings_(logging_on) {
-  model_ = kBinding.create();
+  model_ = kBinding.create(core::ModelContext{resource_dir_});
   model_->declare(table_);
   x_ = Eigen::VectorXd::Zero(table_.num_states());
   u_ = Eigen::VectorXd::Zero(table_.num_inputs());

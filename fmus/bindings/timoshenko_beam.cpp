@@ -13,7 +13,7 @@ namespace mowersim::fmu {
 const Binding kBinding{
     MOWERSIM_BEAM_IDENTIFIER,
     "Longeron: straight thin-walled rectangular steel tube of 3D Timoshenko beam elements",
-    []() -> std::unique_ptr<core::Model> {
+    [](const core::ModelContext&) -> std::unique_ptr<core::Model> {
       return std::make_unique<beam::TimoshenkoBeamModel>(MOWERSIM_BEAM_ELEMENTS);
     }};
 }  // namespace mowersim::fmu

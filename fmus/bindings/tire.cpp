@@ -5,5 +5,5 @@ namespace mowersim::fmu {
 const Binding kBinding{
     "Tire",
     "Rigid wheel on a radial linear spring and damper to the ground, with lift-off",
-    []() -> std::unique_ptr<core::Model> { return std::make_unique<tire::Tire>(); }};
+    [](const core::ModelContext&) -> std::unique_ptr<core::Model> { return std::make_unique<tire::Tire>(); }};
 }  // namespace mowersim::fmu
