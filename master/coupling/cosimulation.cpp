@@ -1,0 +1,164 @@
+#include "master/coupling/cosimulation.hpp"
+
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+namespace mowersim::coupling {
+
+CoSimulation::CoSimulation(Assembly& assembly, CoSimulationOptions options)
+    : assembly_(assembly), options_(options) {
+  if (!(options_.step > 0.0)) throw std::runtime_error("co-simulation: macro step must be > 0");
+  const auto& subs = assembly_.subsystems();
+  for (std::size_t s = 0; s < subs.size(); ++s) all_.push_back(static_cast<int>(s));
+  // Which subsystems each multiplier's reaction G^T e_j reaches.
+  const SparseMatrix gt = assembly_.g().transpose();
+  touched_.resize(assembly_.num_multipliers());
+  for (int j = 0; j < gt.outerSize(); ++j) {
+    std::set<int> set;
+    for (SparseMatrix::InnerIterator it(gt, j); it; ++it) {
+      const int port = static_cast<int>(it.row()) / 6;
+      for (std::size_t s = 0; s < subs.size(); ++s) {
+        const int p0 = assembly_.port_offset(static_cast<int>(s));
+        if (port >= p0 && port < p0 + static_cast<int>(subs[s]->ports().size())) {
+          set.insert(static_cast<int>(s));
+        }
+      }
+    }
+    touched_[j].assign(set.begin(), set.end());
+  }
+}
+
+void CoSimulation::initialize(double t0, const Eigen::VectorXd& x0_in,
+                              const Eigen::VectorXd& lambda0) {
+  const Eigen::VectorXd x0 = assembly_.project(x0_in);
+  lambda_ = lambda0.size() == assembly_.num_multipliers()
+                ? lambda0
+                : assembly_.consistent_multipliers(t0, x0);
+  const auto& subs = assembly_.subsystems();
+  for (std::size_t s = 0; s < subs.size(); ++s) {
+    subs[s]->cs_initialize(t0, x0.segment(assembly_.state_offset(static_cast<int>(s)),
+                                          subs[s]->num_states()));
+  }
+  t0_ = t0;
+  tick_ = 0;
+  y_ = Eigen::VectorXd::Zero(6 * assembly_.num_ports());
+  yv_ = y_;
+  gather(all_);
+  jacobian_ready_ = false;
+  violation_ = assembly_.num_multipliers() ? (assembly_.g() * y_).cwiseAbs().maxCoeff() : 0.0;
+}
+
+void CoSimulation::apply(const Eigen::VectorXd& lambda, const std::vector<int>& which) {
+  // Bushings act with the motion at the start of the step (explicit, held over the step).
+  const Eigen::VectorXd w = assembly_.wrenches(lambda, y_start_, yv_start_);
+  const auto& subs = assembly_.subsystems();
+  for (int s : which) {
+    const int p0 = assembly_.port_offset(s);
+    for (std::size_t k = 0; k < subs[s]->ports().size(); ++k) {
+      subs[s]->cs_set_port_wrench(static_cast<int>(k), w.segment<6>(6 * (p0 + k)));
+    }
+  }
+}
+
+void CoSimulation::step_all(const std::vector<int>& which) {
+  const auto& subs = assembly_.subsystems();
+  for (int s : which) {
+    subs[s]->cs_do_step(time(), options_.step);
+    ++subsystem_steps_;
+  }
+}
+
+void CoSimulation::gather(const std::vector<int>& which) {
+  const auto& subs = assembly_.subsystems();
+  for (int s : which) {
+    const int p0 = assembly_.port_offset(s);
+    for (std::size_t k = 0; k < subs[s]->ports().size(); ++k) {
+      y_.segment<6>(6 * (p0 + k)) = subs[s]->cs_port_motion(static_cast<int>(k));
+      yv_.segment<6>(6 * (p0 + k)) = subs[s]->cs_port_velocity(static_cast<int>(k));
+    }
+  }
+}
+
+Eigen::VectorXd CoSimulation::interface_residual() const {
+  return assembly_.g() * (yv_ + (2.0 / options_.step) * y_);
+}
+
+void CoSimulation::build_interface_jacobian(const Eigen::VectorXd& r0) {
+  const int m = assembly_.num_multipliers();
+  const auto& subs = assembly_.subsystems();
+  Eigen::MatrixXd j(m, m);
+  const Eigen::VectorXd y_base = y_, yv_base = yv_;
+  for (int c = 0; c < m; ++c) {
+    const double delta = options_.perturbation * std::max(1.0, 1e-3 * std::abs(lambda_[c]));
+    Eigen::VectorXd lp = lambda_;
+    lp[c] += delta;
+    for (int s : touched_[c]) subs[s]->cs_restore_state();
+    apply(lp, touched_[c]);
+    step_all(touched_[c]);
+    gather(touched_[c]);
+    j.col(c) = (interface_residual() - r0) / delta;
+    y_ = y_base;
+    yv_ = yv_base;
+  }
+  jacobian_lu_.compute(j);
+  const double rcond = jacobian_lu_.rcond();
+  if (!(rcond > 1e-14)) {
+    throw std::runtime_error("co-simulation: the interface Jacobian dr/dlambda is singular "
+                             "(reciprocal condition " + std::to_string(rcond) + ")");
+  }
+  jacobian_ready_ = true;
+}
+
+void CoSimulation::step() {
+  const auto& subs = assembly_.subsystems();
+  const int m = assembly_.num_multipliers();
+  y_start_ = y_;
+  yv_start_ = yv_;
+  for (const auto& s : subs) s->cs_save_state();
+  apply(lambda_, all_);
+  step_all(all_);
+  gather(all_);
+  last_iterations_ = 0;
+  if (m > 0) {
+    Eigen::VectorXd r = interface_residual();
+    // Right after the finite differences the touched subsystems hold perturbed steps: correct
+    // (and so re-step everyone) at least once.
+    bool must_correct = false;
+    if (!jacobian_ready_) {
+      build_interface_jacobian(r);
+      must_correct = true;
+    }
+    while (must_correct || (r.cwiseAbs().maxCoeff() > options_.tolerance &&
+                            last_iterations_ < options_.max_iterations)) {
+      must_correct = false;
+      lambda_ -= jacobian_lu_.solve(r);
+      for (const auto& s : subs) s->cs_restore_state();
+      apply(lambda_, all_);
+      step_all(all_);
+      gather(all_);
+      r = interface_residual();
+      ++last_iterations_;
+    }
+    residual_ = r.cwiseAbs().maxCoeff();
+    violation_ = (assembly_.g() * y_).cwiseAbs().maxCoeff();
+  }
+  ++tick_;
+}
+
+void CoSimulation::advance_to(double t) {
+  const auto target = static_cast<std::int64_t>(std::llround((t - t0_) / options_.step));
+  while (tick_ < target) step();
+}
+
+Eigen::VectorXd CoSimulation::states() {
+  Eigen::VectorXd x(assembly_.num_states());
+  const auto& subs = assembly_.subsystems();
+  for (std::size_t s = 0; s < subs.size(); ++s) {
+    x.segment(assembly_.state_offset(static_cast<int>(s)), subs[s]->num_states()) =
+        subs[s]->cs_states();
+  }
+  return x;
+}
+
+}  // namespace mowersim::coupling

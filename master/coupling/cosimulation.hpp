@@ -1,0 +1,72 @@
+// Co-simulation with implicit interface coupling (docs/coupling.md, ../shared/COUPLING.md):
+// every subsystem advanced by cs_do_step over a fixed macro step h with its port wrenches held
+// constant; per step
+//   1. predict lambda (held from the last step), save every subsystem's state;
+//   2. step every subsystem with w = G^T lambda (+ bushings from the start-of-step motion);
+//   3. residual r = G Y'(t+h) + (2/h) G Y(t+h)  (m/s; for a double integrator under a held force
+//      this combination drives position and velocity errors to zero in two steps);
+//   4. lambda -= J^-1 r with J = dr/dlambda, found once by finite differences over one step with
+//      rollback (exact for linear components at a fixed step) and factored once;
+//   5. restore, re-step; repeat 4-5 while |r| > tolerance (at most max_iterations).
+// Time is an integer tick count: t = t0 + tick h, so communication points never drift.
+#pragma once
+
+#include <Eigen/LU>
+#include <cstdint>
+
+#include "master/coupling/assembly.hpp"
+
+namespace mowersim::coupling {
+
+struct CoSimulationOptions {
+  double step = 1e-3;          // macro step h, s
+  int max_iterations = 4;      // corrections per step
+  double tolerance = 1e-10;    // on |r|_inf, m/s
+  double perturbation = 1.0;   // finite-difference step on lambda, N (or N m)
+};
+
+class CoSimulation {
+ public:
+  // Keeps a reference to `assembly` (it must outlive this object).
+  explicit CoSimulation(Assembly& assembly, CoSimulationOptions options = {});
+
+  // Starts every subsystem's co-simulation view at t0 from x0 (projected onto the constraints)
+  // with multipliers lambda0 (empty: consistent_multipliers at x0).
+  void initialize(double t0, const Eigen::VectorXd& x0, const Eigen::VectorXd& lambda0 = {});
+  // One macro step. Throws std::runtime_error if the interface Jacobian is singular, or what a
+  // subsystem throws.
+  void step();
+  // Steps until time() reaches t (rounded to the nearest tick).
+  void advance_to(double t);
+
+  double time() const { return t0_ + static_cast<double>(tick_) * options_.step; }
+  std::int64_t tick() const { return tick_; }
+  Eigen::VectorXd states();
+  const Eigen::VectorXd& multipliers() const { return lambda_; }
+  double constraint_violation() const { return violation_; }  // |G Y|_inf after the last step, m
+  double residual() const { return residual_; }               // |r|_inf after the last step, m/s
+  int last_iterations() const { return last_iterations_; }
+  long num_subsystem_steps() const { return subsystem_steps_; }
+
+ private:
+  void apply(const Eigen::VectorXd& lambda, const std::vector<int>& which);
+  void step_all(const std::vector<int>& which);
+  void gather(const std::vector<int>& which);
+  Eigen::VectorXd interface_residual() const;
+  void build_interface_jacobian(const Eigen::VectorXd& r0);
+
+  Assembly& assembly_;
+  CoSimulationOptions options_;
+  double t0_ = 0.0;
+  std::int64_t tick_ = 0;
+  Eigen::VectorXd lambda_, y_, yv_, y_start_, yv_start_;
+  std::vector<int> all_;
+  std::vector<std::vector<int>> touched_;  // subsystems each multiplier acts on
+  bool jacobian_ready_ = false;
+  Eigen::PartialPivLU<Eigen::MatrixXd> jacobian_lu_;
+  double violation_ = 0.0, residual_ = 0.0;
+  int last_iterations_ = 0;
+  long subsystem_steps_ = 0;
+};
+
+}  // namespace mowersim::coupling

@@ -1,0 +1,245 @@
+#include "master/coupling/fmu_subsystem.hpp"
+
+#include <map>
+#include <stdexcept>
+
+namespace mowersim::coupling {
+
+namespace {
+const char* kOutputs[12] = {"x", "y", "z", "rx", "ry", "rz", "vx", "vy", "vz", "wx", "wy", "wz"};
+const char* kInputs[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
+
+Vector6d to6(const std::vector<double>& v, int offset) {
+  Vector6d r;
+  for (int i = 0; i < 6; ++i) r[i] = v[offset + i];
+  return r;
+}
+}  // namespace
+
+FmuSubsystem::FmuSubsystem(const system::ComponentSpec& spec, bool gravity,
+                           FmuSubsystemOptions options)
+    : name_(spec.name), spec_(spec), gravity_(gravity), options_(options) {
+  fmu_ = std::make_unique<import::Fmu>(spec.fmu);
+  const import::ModelDescription& md = fmu_->description();
+  if (md.me_identifier.empty() || md.cs_identifier.empty()) {
+    throw std::runtime_error("component '" + name_ + "': " + spec.fmu.string() +
+                             " must provide both ModelExchange and CoSimulation");
+  }
+  if (!md.provides_directional_derivative || !md.can_get_and_set_fmu_state) {
+    throw std::runtime_error("component '" + name_ + "': " + spec.fmu.string() +
+                             " must provide directional derivatives and FMU state get/set");
+  }
+  // States in <Derivatives> order.
+  for (const auto& d : md.derivatives) {
+    const auto& dv = md.variables[d.index - 1];
+    derivative_vr_.push_back(dv.value_reference);
+    const auto& sv = md.variables[dv.derivative_of - 1];
+    state_vr_.push_back(sv.value_reference);
+    state_names_.push_back(sv.name);
+  }
+  // Ports: calculated parameters "<p>.x0".
+  for (const auto& v : md.variables) {
+    const std::string& n = v.name;
+    if (v.causality != "calculatedParameter" || n.size() < 4 ||
+        n.compare(n.size() - 3, 3, ".x0") != 0) {
+      continue;
+    }
+    const std::string p = n.substr(0, n.size() - 3);
+    std::vector<fmi2ValueReference> out, in;
+    try {
+      for (const char* s : kOutputs) out.push_back(md.variable(p + "." + s).value_reference);
+      for (const char* s : kInputs) in.push_back(md.variable(p + "." + s).value_reference);
+    } catch (const std::out_of_range& e) {
+      throw std::runtime_error("component '" + name_ + "': port '" + p +
+                               "' lacks a port variable: " + e.what());
+    }
+    ports_.push_back(PortInfo{p, Eigen::Vector3d::Zero()});
+    out_vr_.push_back(out);
+    in_vr_.push_back(in);
+    all_out_vr_.insert(all_out_vr_.end(), out.begin(), out.end());
+  }
+  me_ = std::make_unique<import::FmuInstance>(*fmu_, name_ + ".me", fmi2ModelExchange);
+  me_->setup_experiment(0.0, options_.tolerance);
+  me_->enter_initialization_mode();
+  configure(*me_);
+  me_->exit_initialization_mode();
+  me_->enter_continuous_time_mode();
+  for (std::size_t k = 0; k < ports_.size(); ++k) {
+    const std::string& p = ports_[k].name;
+    ports_[k].position = {me_->get_real(p + ".x0"), me_->get_real(p + ".y0"),
+                          me_->get_real(p + ".z0")};
+  }
+  const auto x0 = me_->get_reals(state_vr_);
+  x_start_ = Eigen::Map<const Eigen::VectorXd>(x0.data(), x0.size());
+
+  // Pattern from <ModelStructure>: 1-based variable index -> column of [x; w].
+  const int nx = num_states(), np = static_cast<int>(ports_.size());
+  std::map<int, std::pair<bool, int>> known;  // index -> (is state, column)
+  std::map<fmi2ValueReference, int> vr_index;
+  for (std::size_t i = 0; i < md.variables.size(); ++i) {
+    vr_index[md.variables[i].value_reference] = static_cast<int>(i) + 1;
+  }
+  for (int s = 0; s < nx; ++s) known[vr_index.at(state_vr_[s])] = {true, s};
+  for (int k = 0; k < np; ++k) {
+    for (int i = 0; i < 6; ++i) known[vr_index.at(in_vr_[k][i])] = {false, 6 * k + i};
+  }
+  pattern_.dfdx = BoolMatrix::Constant(nx, nx, false);
+  pattern_.dfdw = BoolMatrix::Constant(nx, 6 * np, false);
+  pattern_.dydx = BoolMatrix::Constant(12 * np, nx, false);
+  pattern_.dydw = BoolMatrix::Constant(12 * np, 6 * np, false);
+  auto fill = [&](const import::Unknown& u, BoolMatrix& fx, BoolMatrix& fw, int row) {
+    if (!u.has_dependencies) {  // depends on every known (FMI 2.0 section 2.2.8)
+      fx.row(row) = true;
+      fw.row(row) = true;
+      return;
+    }
+    for (int d : u.dependencies) {
+      const auto it = known.find(d);
+      if (it == known.end()) continue;  // a parameter or an input not on a port
+      if (it->second.first) fx(row, it->second.second) = true;
+      else fw(row, it->second.second) = true;
+    }
+  };
+  std::map<int, int> derivative_row, output_row;
+  for (int s = 0; s < nx; ++s) derivative_row[vr_index.at(derivative_vr_[s])] = s;
+  for (std::size_t r = 0; r < all_out_vr_.size(); ++r) {
+    output_row[vr_index.at(all_out_vr_[r])] = static_cast<int>(r);
+  }
+  for (const auto& u : md.derivatives) fill(u, pattern_.dfdx, pattern_.dfdw, derivative_row.at(u.index));
+  for (const auto& u : md.outputs) {
+    const auto it = output_row.find(u.index);
+    if (it != output_row.end()) fill(u, pattern_.dydx, pattern_.dydw, it->second);
+  }
+}
+
+FmuSubsystem::~FmuSubsystem() {
+  if (saved_ && cs_) {
+    try {
+      cs_->free_state(saved_);
+    } catch (...) {
+      // Nothing to do in a destructor; the instance is freed next.
+    }
+  }
+}
+
+void FmuSubsystem::configure(import::FmuInstance& f) {
+  if (fmu_->description().by_name.count("gravity")) f.set_boolean("gravity", gravity_);
+  for (const auto& p : spec_.parameters) {
+    switch (p.kind) {
+      case system::ParameterValue::Kind::real: f.set_real(p.name, p.real); break;
+      case system::ParameterValue::Kind::boolean: f.set_boolean(p.name, p.boolean); break;
+      case system::ParameterValue::Kind::string: f.set_string(p.name, p.string); break;
+    }
+  }
+}
+
+void FmuSubsystem::set_time(double t) { me_->set_time(t); }
+
+void FmuSubsystem::set_states(const Eigen::VectorXd& x) {
+  if (x.size() != num_states()) {
+    throw std::runtime_error("component '" + name_ + "': " + std::to_string(x.size()) +
+                             " states given, " + std::to_string(num_states()) + " expected");
+  }
+  me_->set_states(std::vector<double>(x.data(), x.data() + x.size()));
+}
+
+Eigen::VectorXd FmuSubsystem::states() const {
+  const auto x = me_->states();
+  return Eigen::Map<const Eigen::VectorXd>(x.data(), x.size());
+}
+
+void FmuSubsystem::set_port_wrench(int port, const Vector6d& w) {
+  me_->set_reals(in_vr_.at(port), std::vector<double>(w.data(), w.data() + 6));
+}
+
+Eigen::VectorXd FmuSubsystem::derivatives() {
+  const auto d = me_->derivatives();
+  return Eigen::Map<const Eigen::VectorXd>(d.data(), d.size());
+}
+
+Vector6d FmuSubsystem::port_motion(int port) { return to6(me_->get_reals(out_vr_.at(port)), 0); }
+
+Vector6d FmuSubsystem::port_velocity(int port) {
+  return to6(me_->get_reals(out_vr_.at(port)), 6);
+}
+
+LocalJacobian FmuSubsystem::jacobian() {
+  // One directional derivative per known (state or port input): column j of
+  // d[x'; y]/d[x; w] (FMI 2.0 section 3.2.2, fmi2GetDirectionalDerivative).
+  const int nx = num_states(), np = static_cast<int>(ports_.size());
+  const int ny = 12 * np;
+  std::vector<fmi2ValueReference> unknowns = derivative_vr_;
+  unknowns.insert(unknowns.end(), all_out_vr_.begin(), all_out_vr_.end());
+  LocalJacobian b;
+  b.dfdx.resize(nx, nx);
+  b.dfdw.resize(nx, 6 * np);
+  b.dydx.resize(ny, nx);
+  b.dydw.resize(ny, 6 * np);
+  auto column = [&](fmi2ValueReference k, Eigen::Ref<Eigen::VectorXd> f, Eigen::Ref<Eigen::VectorXd> y,
+                    bool any_dependency) {
+    if (!any_dependency) {
+      f.setZero();
+      y.setZero();
+      return;
+    }
+    const auto d = me_->directional_derivative(unknowns, {k}, {1.0});
+    for (int i = 0; i < nx; ++i) f[i] = d[i];
+    for (int i = 0; i < ny; ++i) y[i] = d[nx + i];
+  };
+  for (int c = 0; c < nx; ++c) {
+    column(state_vr_[c], b.dfdx.col(c), b.dydx.col(c),
+           pattern_.dfdx.col(c).any() || pattern_.dydx.col(c).any());
+  }
+  for (int k = 0; k < np; ++k) {
+    for (int i = 0; i < 6; ++i) {
+      const int c = 6 * k + i;
+      column(in_vr_[k][i], b.dfdw.col(c), b.dydw.col(c),
+             pattern_.dfdw.col(c).any() || pattern_.dydw.col(c).any());
+    }
+  }
+  return b;
+}
+
+void FmuSubsystem::cs_initialize(double t0, const Eigen::VectorXd& x0) {
+  if (saved_ && cs_) cs_->free_state(saved_);
+  saved_ = nullptr;
+  cs_ = std::make_unique<import::FmuInstance>(*fmu_, name_ + ".cs", fmi2CoSimulation);
+  cs_->setup_experiment(t0, options_.tolerance);
+  cs_->enter_initialization_mode();
+  configure(*cs_);
+  cs_->set_reals(state_vr_, std::vector<double>(x0.data(), x0.data() + x0.size()));
+  cs_->exit_initialization_mode();
+}
+
+void FmuSubsystem::cs_set_port_wrench(int port, const Vector6d& w) {
+  cs_->set_reals(in_vr_.at(port), std::vector<double>(w.data(), w.data() + 6));
+}
+
+void FmuSubsystem::cs_do_step(double t, double h) { cs_->do_step(t, h); }
+
+Vector6d FmuSubsystem::cs_port_motion(int port) {
+  return to6(cs_->get_reals(out_vr_.at(port)), 0);
+}
+
+Vector6d FmuSubsystem::cs_port_velocity(int port) {
+  return to6(cs_->get_reals(out_vr_.at(port)), 6);
+}
+
+Eigen::VectorXd FmuSubsystem::cs_states() {
+  const auto x = cs_->get_reals(state_vr_);
+  return Eigen::Map<const Eigen::VectorXd>(x.data(), x.size());
+}
+
+void FmuSubsystem::cs_save_state() {
+  if (!cs_) throw std::runtime_error("component '" + name_ + "': cs_save_state before cs_initialize");
+  if (saved_) cs_->free_state(saved_);
+  saved_ = nullptr;
+  saved_ = cs_->get_state();
+}
+
+void FmuSubsystem::cs_restore_state() {
+  if (!saved_) throw std::runtime_error("component '" + name_ + "': no saved FMU state to restore");
+  cs_->set_state(saved_);
+}
+
+}  // namespace mowersim::coupling

@@ -1,0 +1,70 @@
+// FmuSubsystem: a Subsystem on an FMI 2.0 FMU (master/import). One ModelExchange instance serves
+// the strong coupling, statics and linearization (states set, derivatives, directional
+// derivatives); one CoSimulation instance, made by cs_initialize, serves co-simulation with
+// fmi2GetFMUstate / fmi2SetFMUstate for rollback.
+#pragma once
+
+#include <memory>
+
+#include "master/coupling/subsystem.hpp"
+#include "master/import/fmu.hpp"
+#include "master/system/system_spec.hpp"
+
+namespace mowersim::coupling {
+
+struct FmuSubsystemOptions {
+  double tolerance = 1e-10;  // relative tolerance passed to fmi2SetupExperiment (CS integrators)
+};
+
+class FmuSubsystem : public Subsystem {
+ public:
+  // Loads spec.fmu, applies spec.parameters, sets "gravity" to `gravity` (every mowersim FMU has
+  // it) and initializes the ME instance. Throws import::ImportError / import::FmiError from the
+  // importer, std::runtime_error naming the component for a missing port variable or parameter.
+  FmuSubsystem(const system::ComponentSpec& spec, bool gravity, FmuSubsystemOptions options = {});
+  ~FmuSubsystem() override;
+
+  const std::string& name() const override { return name_; }
+  int num_states() const override { return static_cast<int>(state_vr_.size()); }
+  const std::vector<std::string>& state_names() const override { return state_names_; }
+  const std::vector<PortInfo>& ports() const override { return ports_; }
+  Eigen::VectorXd start_states() const override { return x_start_; }
+
+  void set_time(double t) override;
+  void set_states(const Eigen::VectorXd& x) override;
+  Eigen::VectorXd states() const override;
+  void set_port_wrench(int port, const Vector6d& w) override;
+  Eigen::VectorXd derivatives() override;
+  Vector6d port_motion(int port) override;
+  Vector6d port_velocity(int port) override;
+  LocalJacobian jacobian() override;
+  const LocalPattern& pattern() const override { return pattern_; }
+
+  void cs_initialize(double t0, const Eigen::VectorXd& x0) override;
+  void cs_set_port_wrench(int port, const Vector6d& w) override;
+  void cs_do_step(double t, double h) override;
+  Vector6d cs_port_motion(int port) override;
+  Vector6d cs_port_velocity(int port) override;
+  Eigen::VectorXd cs_states() override;
+  void cs_save_state() override;
+  void cs_restore_state() override;
+
+ private:
+  void configure(import::FmuInstance& f);
+  std::string name_;
+  system::ComponentSpec spec_;
+  bool gravity_;
+  FmuSubsystemOptions options_;
+  std::unique_ptr<import::Fmu> fmu_;
+  std::unique_ptr<import::FmuInstance> me_, cs_;
+  fmi2FMUstate saved_ = nullptr;
+  std::vector<fmi2ValueReference> state_vr_, derivative_vr_;
+  std::vector<std::vector<fmi2ValueReference>> out_vr_, in_vr_;  // per port: 12 outputs, 6 inputs
+  std::vector<fmi2ValueReference> all_out_vr_;                   // stacked port outputs
+  std::vector<std::string> state_names_;
+  std::vector<PortInfo> ports_;
+  Eigen::VectorXd x_start_;
+  LocalPattern pattern_;
+};
+
+}  // namespace mowersim::coupling

@@ -1,0 +1,295 @@
+#include "master/coupling/strong_coupling.hpp"
+
+#include <ida/ida.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_sparse.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace mowersim::coupling {
+
+namespace {
+
+// RAII owners of the SUNDIALS objects (one deleter each, no manual frees elsewhere).
+struct ContextDeleter {
+  void operator()(SUNContext c) const { SUNContext_Free(&c); }
+};
+struct VectorDeleter {
+  void operator()(N_Vector v) const { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+};
+struct SolverDeleter {
+  void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
+};
+struct IdaDeleter {
+  void operator()(void* mem) const { IDAFree(&mem); }
+};
+using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
+using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
+using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
+using SolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter>;
+using IdaPtr = std::unique_ptr<void, IdaDeleter>;
+
+double* data(N_Vector v) { return N_VGetArrayPointer(v); }
+
+}  // namespace
+
+struct StrongCoupling::Impl {
+  Assembly& assembly;
+  StrongCouplingOptions options;
+  int n = 0, m = 0, size = 0;
+  ContextPtr context;
+  VectorPtr yy, yp, id, atol;
+  MatrixPtr jac;
+  SolverPtr solver;
+  IdaPtr mem;
+  SparseMatrix pattern;  // CSC pattern of dF/dz + cj dF/dz'
+  SparseMatrix dp0t;     // Dp^T at the start point: the GGL projection direction
+  std::string error;     // last message from IDA's error handler
+  std::string callback_error;  // what a residual or Jacobian evaluation threw
+  double t = 0.0;
+
+  Impl(Assembly& a, StrongCouplingOptions o) : assembly(a), options(o) {}
+
+  void check(int flag, const char* what) const {
+    if (flag < 0) {
+      throw std::runtime_error(std::string("strong coupling: ") + what + " failed (flag " +
+                               std::to_string(flag) + ")" + (error.empty() ? "" : ": " + error) +
+                               (callback_error.empty() ? "" : " (" + callback_error + ")"));
+    }
+  }
+
+  static void on_error(int code, const char* module, const char* function, char* msg, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    if (code < 0) {
+      self->error = std::string(module ? module : "") + "." + (function ? function : "") + ": " +
+                    (msg ? msg : "");
+    }
+  }
+
+  // F(t, z, z') with z = [x; lambda; mu].
+  static int residual(realtype t, N_Vector y, N_Vector ydot, N_Vector res, void* user) {
+    auto* self = static_cast<Impl*>(user);
+    try {
+      const int n = self->n, m = self->m;
+      Eigen::Map<const Eigen::VectorXd> z(data(y), self->size), zp(data(ydot), self->size);
+      Eigen::Map<Eigen::VectorXd> r(data(res), self->size);
+      const Eigen::VectorXd f = self->assembly.derivatives(t, z.head(n), z.segment(n, m));
+      r.head(n) = zp.head(n) - f;
+      if (m > 0) {
+        r.head(n) -= self->dp0t * z.tail(m);
+        r.segment(n, m) = self->assembly.g() * self->assembly.port_velocities();
+        r.tail(m) = self->assembly.g() * self->assembly.port_motions();
+      }
+      return 0;
+    } catch (const std::exception& e) {
+      self->callback_error = e.what();
+      return -1;
+    }
+  }
+
+  // J = dF/dz + cj dF/dz' = [cj I - A, -W, -Dp0^T; Dv, 0, 0; Dp, 0, 0], scattered into the
+  // fixed pattern.
+  static int jacobian(realtype t, realtype cj, N_Vector y, N_Vector, N_Vector, SUNMatrix j,
+                      void* user, N_Vector, N_Vector, N_Vector) {
+    auto* self = static_cast<Impl*>(user);
+    try {
+      const int n = self->n, m = self->m;
+      Eigen::Map<const Eigen::VectorXd> z(data(y), self->size);
+      self->assembly.derivatives(t, z.head(n), z.segment(n, m));
+      const AssemblyBlocks b = self->assembly.blocks();
+      std::vector<Eigen::Triplet<double>> tr;
+      auto put = [&](const SparseMatrix& s, int r0, int c0, double scale) {
+        for (int c = 0; c < s.outerSize(); ++c) {
+          for (SparseMatrix::InnerIterator it(s, c); it; ++it) {
+            tr.emplace_back(r0 + it.row(), c0 + it.col(), scale * it.value());
+          }
+        }
+      };
+      for (int i = 0; i < n; ++i) tr.emplace_back(i, i, cj);
+      put(b.a, 0, 0, -1.0);
+      if (m > 0) {
+        put(b.w, 0, n, -1.0);
+        put(self->dp0t, 0, n + m, -1.0);
+        put(b.dv, n, 0, 1.0);
+        put(b.dp, n + m, 0, 1.0);
+      }
+      SparseMatrix values(self->size, self->size);
+      values.setFromTriplets(tr.begin(), tr.end());
+      sunindextype* colptr = SUNSparseMatrix_IndexPointers(j);
+      sunindextype* rowind = SUNSparseMatrix_IndexValues(j);
+      realtype* v = SUNSparseMatrix_Data(j);
+      const SparseMatrix& p = self->pattern;
+      // IDA zeroes the matrix (index arrays included) before each call: write the pattern.
+      for (int c = 0; c <= self->size; ++c) colptr[c] = p.outerIndexPtr()[c];
+      for (int k = 0; k < p.nonZeros(); ++k) rowind[k] = p.innerIndexPtr()[k];
+      std::fill(v, v + p.nonZeros(), 0.0);
+      for (int c = 0; c < values.outerSize(); ++c) {
+        const sunindextype begin = colptr[c], end = colptr[c + 1];
+        for (SparseMatrix::InnerIterator it(values, c); it; ++it) {
+          const sunindextype* pos = std::lower_bound(rowind + begin, rowind + end,
+                                                     static_cast<sunindextype>(it.row()));
+          if (pos == rowind + end || *pos != it.row()) {
+            if (it.value() == 0.0) continue;
+            throw std::runtime_error("Jacobian entry (" + std::to_string(it.row()) + ", " +
+                                     std::to_string(c) + ") outside the declared pattern");
+          }
+          v[pos - rowind] += it.value();
+        }
+      }
+      return 0;
+    } catch (const std::exception& e) {
+      self->callback_error = e.what();
+      return -1;
+    }
+  }
+};
+
+StrongCoupling::StrongCoupling(Assembly& assembly, StrongCouplingOptions options)
+    : impl_(std::make_unique<Impl>(assembly, options)) {}
+
+StrongCoupling::~StrongCoupling() = default;
+
+void StrongCoupling::initialize(double t0, const Eigen::VectorXd& x0_in) {
+  Impl& s = *impl_;
+  Assembly& a = s.assembly;
+  s.n = a.num_states();
+  s.m = a.num_multipliers();
+  s.size = s.n + 2 * s.m;
+  const int n = s.n, m = s.m;
+  const Eigen::VectorXd x0 = a.project(x0_in);
+  const Eigen::VectorXd lambda0 = a.consistent_multipliers(t0, x0);
+  const Eigen::VectorXd xp0 = a.derivatives(t0, x0, m > 0 ? lambda0 : Eigen::VectorXd());
+  const AssemblyBlocks b0 = a.blocks();
+  s.dp0t = SparseMatrix(b0.dp.transpose());
+
+  // Pattern: identity + structural blocks (all entries 1, no cancellation).
+  const AssemblyBlocks& pb = a.pattern();
+  std::vector<Eigen::Triplet<double>> tr;
+  auto put = [&](const SparseMatrix& sm, int r0, int c0) {
+    for (int c = 0; c < sm.outerSize(); ++c) {
+      for (SparseMatrix::InnerIterator it(sm, c); it; ++it) tr.emplace_back(r0 + it.row(), c0 + it.col(), 1.0);
+    }
+  };
+  for (int i = 0; i < n; ++i) tr.emplace_back(i, i, 1.0);
+  put(pb.a, 0, 0);
+  if (m > 0) {
+    put(pb.w, 0, n);
+    put(s.dp0t, 0, n + m);
+    put(pb.dv, n, 0);
+    put(pb.dp, n + m, 0);
+  }
+  s.pattern.resize(s.size, s.size);
+  s.pattern.setFromTriplets(tr.begin(), tr.end());
+  s.pattern.makeCompressed();
+
+  s.mem.reset();
+  s.solver.reset();
+  s.jac.reset();
+  s.yy.reset();
+  s.yp.reset();
+  s.id.reset();
+  s.atol.reset();
+  s.context.reset();
+  SUNContext ctx = nullptr;
+  s.check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
+  s.context.reset(ctx);
+  auto vec = [&](const char* what) {
+    N_Vector v = N_VNew_Serial(s.size, ctx);
+    if (!v) throw std::runtime_error(std::string("strong coupling: N_VNew_Serial failed for ") + what);
+    return VectorPtr(v);
+  };
+  s.yy = vec("y");
+  s.yp = vec("y'");
+  s.id = vec("id");
+  s.atol = vec("atol");
+  Eigen::Map<Eigen::VectorXd> y(data(s.yy.get()), s.size), yp(data(s.yp.get()), s.size),
+      id(data(s.id.get()), s.size), atol(data(s.atol.get()), s.size);
+  y.setZero();
+  yp.setZero();
+  y.head(n) = x0;
+  if (m > 0) y.segment(n, m) = lambda0;
+  yp.head(n) = xp0;
+  id.setZero();
+  id.head(n).setOnes();
+  atol.head(n).setConstant(s.options.absolute_tolerance);
+  // Multipliers are out of the error test; these weights serve the Newton convergence test.
+  if (m > 0) {
+    atol.segment(n, m).setConstant(1e-6 * std::max(1.0, lambda0.cwiseAbs().maxCoeff()));
+    atol.tail(m).setConstant(s.options.absolute_tolerance);
+  }
+  void* mem = IDACreate(ctx);
+  if (!mem) throw std::runtime_error("strong coupling: IDACreate failed");
+  s.mem.reset(mem);
+  s.check(IDASetErrHandlerFn(mem, &Impl::on_error, &s), "IDASetErrHandlerFn");
+  s.check(IDAInit(mem, &Impl::residual, t0, s.yy.get(), s.yp.get()), "IDAInit");
+  s.check(IDASetUserData(mem, &s), "IDASetUserData");
+  s.check(IDASVtolerances(mem, s.options.relative_tolerance, s.atol.get()), "IDASVtolerances");
+  s.check(IDASetId(mem, s.id.get()), "IDASetId");
+  s.check(IDASetSuppressAlg(mem, SUNTRUE), "IDASetSuppressAlg");
+  s.check(IDASetMaxNumSteps(mem, s.options.max_steps), "IDASetMaxNumSteps");
+  if (s.options.max_step > 0.0) s.check(IDASetMaxStep(mem, s.options.max_step), "IDASetMaxStep");
+  SUNMatrix jm = SUNSparseMatrix(s.size, s.size, s.pattern.nonZeros(), CSC_MAT, ctx);
+  if (!jm) throw std::runtime_error("strong coupling: SUNSparseMatrix failed");
+  s.jac.reset(jm);
+  sunindextype* colptr = SUNSparseMatrix_IndexPointers(jm);
+  sunindextype* rowind = SUNSparseMatrix_IndexValues(jm);
+  for (int c = 0; c <= s.size; ++c) colptr[c] = s.pattern.outerIndexPtr()[c];
+  for (int k = 0; k < s.pattern.nonZeros(); ++k) rowind[k] = s.pattern.innerIndexPtr()[k];
+  SUNLinearSolver ls = SUNLinSol_KLU(s.yy.get(), jm, ctx);
+  if (!ls) throw std::runtime_error("strong coupling: SUNLinSol_KLU failed");
+  s.solver.reset(ls);
+  s.check(IDASetLinearSolver(mem, ls, jm), "IDASetLinearSolver");
+  s.check(IDASetJacFn(mem, &Impl::jacobian), "IDASetJacFn");
+  s.t = t0;
+}
+
+void StrongCoupling::advance_to(double t_out) {
+  Impl& s = *impl_;
+  if (!s.mem) throw std::runtime_error("strong coupling: advance_to before initialize");
+  if (t_out <= s.t) return;
+  s.check(IDASetStopTime(s.mem.get(), t_out), "IDASetStopTime");
+  double t_ret = s.t;
+  s.error.clear();
+  s.callback_error.clear();
+  const int flag = IDASolve(s.mem.get(), t_out, &t_ret, s.yy.get(), s.yp.get(), IDA_NORMAL);
+  s.check(flag, ("IDASolve to t = " + std::to_string(t_out) + " s").c_str());
+  s.t = t_ret;
+}
+
+double StrongCoupling::time() const { return impl_->t; }
+
+Eigen::VectorXd StrongCoupling::states() const {
+  return Eigen::Map<const Eigen::VectorXd>(data(impl_->yy.get()), impl_->n);
+}
+
+Eigen::VectorXd StrongCoupling::multipliers() const {
+  return Eigen::Map<const Eigen::VectorXd>(data(impl_->yy.get()) + impl_->n, impl_->m);
+}
+
+long StrongCoupling::num_steps() const {
+  long v = 0;
+  IDAGetNumSteps(impl_->mem.get(), &v);
+  return v;
+}
+
+long StrongCoupling::num_residual_evaluations() const {
+  long v = 0;
+  IDAGetNumResEvals(impl_->mem.get(), &v);
+  return v;
+}
+
+long StrongCoupling::num_jacobian_evaluations() const {
+  long v = 0;
+  IDAGetNumJacEvals(impl_->mem.get(), &v);
+  return v;
+}
+
+}  // namespace mowersim::coupling

@@ -1,0 +1,51 @@
+// Strong coupling: every subsystem's model-exchange equations and the joint constraints as one
+// DAE, stabilized index 2 (Gear-Gupta-Leimkuhler, docs/coupling.md):
+//   x' = f(x, G^T lambda + w_bushing) + Dp^T mu      (n differential equations)
+//   0  = G Y'(x)                                      (m velocity constraints, lambda)
+//   0  = G Y(x)                                       (m position constraints, mu)
+// integrated by SUNDIALS IDA (variable-order BDF) with the KLU sparse direct solver on the
+// Jacobian dF/dz + cj dF/dz' assembled from the subsystems' Jacobian blocks in their declared
+// pattern. lambda and mu are algebraic (IDASetId) and out of the error test (index 2).
+#pragma once
+
+#include <memory>
+
+#include "master/coupling/assembly.hpp"
+
+namespace mowersim::coupling {
+
+struct StrongCouplingOptions {
+  double relative_tolerance = 1e-8;
+  double absolute_tolerance = 1e-11;  // on the states (m, rad, m/s, rad/s)
+  double max_step = 0.0;              // s; 0: no limit
+  long max_steps = 1000000;           // internal steps per advance_to
+};
+
+class StrongCoupling {
+ public:
+  // Keeps a reference to `assembly` (it must outlive this object).
+  explicit StrongCoupling(Assembly& assembly, StrongCouplingOptions options = {});
+  ~StrongCoupling();
+  StrongCoupling(const StrongCoupling&) = delete;
+  StrongCoupling& operator=(const StrongCoupling&) = delete;
+
+  // Consistent initial values, computed directly: x0 projected onto G Y = 0 and G Y' = 0,
+  // lambda0 from the acceleration-level condition Dv x0' = 0, mu0 = 0, x0' = f(x0, lambda0).
+  // Throws std::runtime_error naming the SUNDIALS call that failed.
+  void initialize(double t0, const Eigen::VectorXd& x0);
+  // Integrates up to exactly t (IDA stop time). Throws std::runtime_error with IDA's message.
+  void advance_to(double t);
+
+  double time() const;
+  Eigen::VectorXd states() const;
+  Eigen::VectorXd multipliers() const;
+  long num_steps() const;
+  long num_residual_evaluations() const;
+  long num_jacobian_evaluations() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mowersim::coupling
