@@ -223,7 +223,8 @@ void StrongCoupling::initialize(double t0, const Eigen::VectorXd& x0_in) {
   // Multipliers are out of the error test; these weights serve the Newton convergence test.
   if (m > 0) {
     atol.segment(n, m).setConstant(1e-6 * std::max(1.0, lambda0.cwiseAbs().maxCoeff()));
-    atol.tail(m).setConstant(s.options.absolute_tolerance);
+    // mu is zero in the exact solution; its rounding noise must not stall the Newton test.
+    atol.tail(m).setConstant(1e-6);
   }
   void* mem = IDACreate(ctx);
   if (!mem) throw std::runtime_error("strong coupling: IDACreate failed");
