@@ -35,6 +35,7 @@ endif()
 add_subdirectory(components)
 add_subdirectory(fmus)
 add_subdirectory(master)
+add_subdirectory(bench)
 
 if(MOWERSIM_TESTS)
   find_package(GTest REQUIRED)

@@ -15,9 +15,5 @@ foreach(n ${MOWERSIM_FMU_NAMES})
   add_dependencies(mowersim ${n}_fmu)
 endforeach()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/system/CMakeLists.txt)  # while issue 5 lands
-  add_subdirectory(system)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/coupling/CMakeLists.txt)  # while issue 5 lands
-  add_subdirectory(coupling)
-endif()
+add_subdirectory(system)
+add_subdirectory(coupling)
