@@ -3,6 +3,7 @@ add_executable(coupling_tests
   assembly_test.cpp
   mock_algorithms_test.cpp
   rigid_body_on_tires_test.cpp
+  flexible_case_test.cpp
 )
 target_link_libraries(coupling_tests PRIVATE mowersim_coupling GTest::gtest GTest::gtest_main)
 target_compile_definitions(coupling_tests PRIVATE MOWERSIM_FMU_DIR="${MOWERSIM_FMU_DIR}")
