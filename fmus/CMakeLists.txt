@@ -3,9 +3,14 @@ add_library(mowersim_fmi_description STATIC adapter/model_description.cpp)
 target_link_libraries(mowersim_fmi_description PUBLIC mowersim_core)
 
 add_library(mowersim_fmi_runtime STATIC adapter/instance.cpp adapter/cvode_stepper.cpp)
-target_link_libraries(mowersim_fmi_runtime PUBLIC mowersim_core
-  SUNDIALS::cvode_static SUNDIALS::sunlinsoldense_static SUNDIALS::sunmatrixdense_static
-  SUNDIALS::nvecserial_static SUNDIALS::generic_static)
+# SUNDIALS linked statically by file: Debian's imported static targets pull in the shared
+# libsundials_sunmatrixdense through their interface, which an FMU must not need.
+set(sundials_static "")
+foreach(lib cvode sunlinsoldense sunmatrixdense nvecserial generic)
+  find_library(SUNDIALS_${lib}_STATIC NAMES libsundials_${lib}.a REQUIRED)
+  list(APPEND sundials_static ${SUNDIALS_${lib}_STATIC})
+endforeach()
+target_link_libraries(mowersim_fmi_runtime PUBLIC mowersim_core ${sundials_static})
 
 set(MOWERSIM_FMU_NAMES "" CACHE INTERNAL "")
 set(MOWERSIM_DESCRIBED_FMUS "" CACHE INTERNAL "")

@@ -571,6 +571,7 @@ constexpr char kMagic[4] = {'M', 'W', 'S', '1'};
 class Writer {
  public:
   void bytes(const void* p, std::size_t n) {
+    if (n == 0) return;  // an empty vector's data() may be null
     const auto* c = static_cast<const char*>(p);
     data.insert(data.end(), c, c + n);
   }
@@ -587,6 +588,7 @@ class Reader {
  public:
   Reader(const char* p, std::size_t n) : p_(p), n_(n) {}
   void bytes(void* out, std::size_t n) {
+    if (n == 0) return;
     if (pos_ + n > n_) throw std::runtime_error("serialized FMU state is truncated");
     std::memcpy(out, p_ + pos_, n);
     pos_ += n;
