@@ -224,7 +224,12 @@ void StrongCoupling::initialize(double t0, const Eigen::VectorXd& x0_in) {
   if (m > 0) {
     atol.segment(n, m).setConstant(1e-6 * std::max(1.0, lambda0.cwiseAbs().maxCoeff()));
     // mu is zero in the exact solution; its rounding noise must not stall the Newton test.
-    atol.tail(m).setConstant(1e-6);
+    // mu is a velocity correction (q' = v + Dp^T mu: m/s, rad/s) and that noise grows as
+    // eps |G Y| / h: with atol 1e-12 on the states IDA's first step is ~1e-13 s, and a mu weight
+    // of 1e-6 failed the corrector at t = 0 and drove h to hmin (rtol 1e-9 / atol 1e-12, with
+    // and without FMUs). 1e-3 m/s passes; the states' own weights still decide convergence.
+    constexpr double kMuTolerance = 1e-3;  // m/s or rad/s
+    atol.tail(m).setConstant(kMuTolerance);
   }
   void* mem = IDACreate(ctx);
   if (!mem) throw std::runtime_error("strong coupling: IDACreate failed");

@@ -57,10 +57,10 @@ struct Body {
   double x, mass, cog_x, cog_y, cog_z, ixx, iyy, izz;
   system::JointType wheel_joint;
 };
-const Body kRear{"rear", -kHalfLength, 120.0, -0.65, 0.04, 0.27, 12.0, 5.0, 14.0,
-                 system::JointType::fixed};
-const Body kFront{"front", kHalfLength, 80.0, kHalfLength, 0.0, 0.28, 8.0, 3.0, 10.0,
-                  system::JointType::revolute};
+const Body kRear{"rear", -kHalfLength, 120.0, -0.65, 0.04,
+                 0.27,   12.0,         5.0,   14.0,  system::JointType::fixed};
+const Body kFront{"front", kHalfLength, 80.0, kHalfLength, 0.0,
+                  0.28,    8.0,         3.0,  10.0,        system::JointType::revolute};
 
 std::vector<system::ParameterValue> beam_parameters() {
   return {real("length", 2 * kHalfLength), real("start_x", -kHalfLength), real("start_z", kBeamZ),
@@ -70,8 +70,8 @@ std::vector<system::ParameterValue> beam_parameters() {
 // Ports: p1 at the beam's end node, p2 left hub, p3 right hub.
 std::vector<system::ParameterValue> body_parameters(const Body& b) {
   std::vector<system::ParameterValue> p = {
-      real("mass", b.mass), real("cog_x", b.cog_x), real("cog_y", b.cog_y),
-      real("cog_z", b.cog_z), real("ixx", b.ixx), real("iyy", b.iyy), real("izz", b.izz)};
+      real("mass", b.mass), real("cog_x", b.cog_x), real("cog_y", b.cog_y), real("cog_z", b.cog_z),
+      real("ixx", b.ixx),   real("iyy", b.iyy),     real("izz", b.izz)};
   const double ys[3] = {0.0, kHalfTrack, -kHalfTrack}, zs[3] = {kBeamZ, kHubZ, kHubZ};
   for (int k = 0; k < 3; ++k) {
     const std::string n = "p" + std::to_string(k + 1);
@@ -135,8 +135,8 @@ int index_of(const Assembly& a, const std::string& name) {
 }
 
 void require_beam_fmu() {
-  const std::filesystem::path f = std::string(MOWERSIM_FMU_DIR) + "/TimoshenkoBeam" +
-                                  std::to_string(kBeamElements) + ".fmu";
+  const std::filesystem::path f =
+      std::string(MOWERSIM_FMU_DIR) + "/TimoshenkoBeam" + std::to_string(kBeamElements) + ".fmu";
   ASSERT_TRUE(std::filesystem::exists(f))
       << f << " is missing: configure with -DMOWERSIM_EXTRA_BEAM_ELEMENTS=" << kBeamElements;
 }
@@ -197,8 +197,8 @@ constexpr double kTransient = 0.5, kOutputStep = 1e-3;  // s
 // modes) and the tires stay in contact (deflection 0.5 .. 1.5 of the static one).
 Eigen::VectorXd release_state(const StaticEquilibrium& eq) { return 0.5 * eq.x; }
 
-// IDA at rtol 1e-8 / atol 1e-10: docs/coupling.md (rtol 1e-9 / atol 1e-12 fails at t = 0 on
-// FMU assemblies).
+// IDA at rtol 1e-8 / atol 1e-10, as the rigid vehicle test. rtol 1e-9 / atol 1e-12 also runs
+// (since the GGL mu weight fix) but needs ~5000 steps per 10 ms here: too slow for this test.
 Trajectory run_strong(Assembly& a, const StaticEquilibrium& eq, double t_end) {
   StrongCoupling sc(a, {1e-8, 1e-10});
   sc.initialize(0.0, release_state(eq));
@@ -258,6 +258,19 @@ TEST(FlexibleCase, StrongCouplingOfFmusMatchesMonolithicModelAndKeepsJointsRigid
   std::printf("  violation: FMUs %.2e, model %.2e\n", strong_f.violation, strong_m.violation);
   EXPECT_LT(strong_f.violation, 1e-9);  // m or rad
   EXPECT_LT(strong_m.violation, 1e-9);
+}
+
+// The known failure of docs/coupling.md: IDA at rtol 1e-9 / atol 1e-12 failed the corrector at
+// t = 0 (h driven to hmin, with and without FMUs) while the GGL mu weight was 1e-6. A short run
+// past the start is the regression check.
+TEST(FlexibleCase, StrongCouplingStartsAtTightTolerances) {
+  require_beam_fmu();
+  auto a = flexible_vehicle(true);
+  const StaticEquilibrium eq = solve_static_equilibrium(*a, a->start_states());
+  StrongCoupling sc(*a, {1e-9, 1e-12});
+  sc.initialize(0.0, release_state(eq));
+  EXPECT_NO_THROW(sc.advance_to(1e-3));
+  EXPECT_LT(a->constraint_violation(sc.time(), sc.states()), 1e-9);  // m or rad
 }
 
 // Issue 5's co-simulation claim at a 1 ms macro step. It does NOT hold yet: the implicit
