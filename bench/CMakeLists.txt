@@ -2,3 +2,10 @@
 add_executable(beam_bench beam_bench.cpp)
 target_link_libraries(beam_bench PRIVATE mowersim_beam)
 target_include_directories(beam_bench PRIVATE ${SPECTRA_INCLUDE_DIR})
+
+# The built FMUs through the importer (docs/benchmarks.md).
+add_executable(fmu_bench fmu_bench.cpp)
+target_link_libraries(fmu_bench PRIVATE mowersim_import mowersim_beam Eigen3::Eigen)
+target_include_directories(fmu_bench PRIVATE ${SPECTRA_INCLUDE_DIR})
+target_compile_definitions(fmu_bench PRIVATE MOWERSIM_FMU_DIR="${MOWERSIM_FMU_DIR}")
+add_dependencies(fmu_bench TimoshenkoBeam_fmu CraigBamptonPlate_fmu)
