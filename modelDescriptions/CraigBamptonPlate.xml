@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="CraigBamptonPlate"
-  guid="{89c7b354-f65f-7162-b18a-82b36b56babf}"
+  guid="{c6c1921f-0625-8bfe-00fb-e7fb575aaedf}"
   description="Central plate of the MTR 122: Craig-Bampton reduced shell model, 20 interface ports"
   generationTool="mowersim"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="CraigBamptonPlate" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
-  <CoSimulation modelIdentifier="CraigBamptonPlate" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canHandleVariableCommunicationStepSize="true"/>
+  <CoSimulation modelIdentifier="CraigBamptonPlate" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>

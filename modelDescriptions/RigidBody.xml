@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="RigidBody"
-  guid="{809b969a-330a-8f3b-e3b7-739c78967232}"
+  guid="{1210ec24-8e0f-ad47-8636-5a5d7a36fd16}"
   description="Rigid body, 6 DOF in small motion about its reference pose, with 8 ports"
   generationTool="mowersim"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="RigidBody" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
-  <CoSimulation modelIdentifier="RigidBody" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canHandleVariableCommunicationStepSize="true"/>
+  <CoSimulation modelIdentifier="RigidBody" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
     <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>

@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TimoshenkoBeam"
-  guid="{27675c92-c49a-58a2-2a1c-20cb5ea2d07b}"
+  guid="{0bc6c2ec-8df6-b844-6e51-507fc8f512f9}"
   description="Longeron: straight thin-walled rectangular steel tube of 3D Timoshenko beam elements"
   generationTool="mowersim"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="TimoshenkoBeam" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
-  <CoSimulation modelIdentifier="TimoshenkoBeam" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canHandleVariableCommunicationStepSize="true"/>
+  <CoSimulation modelIdentifier="TimoshenkoBeam" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>

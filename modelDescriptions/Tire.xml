@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Tire"
-  guid="{769fae84-b1ae-8240-4070-a48781ecef9d}"
+  guid="{f8df3284-fb11-34f4-7e80-0b123d71c021}"
   description="Rigid wheel on a radial linear spring and damper to the ground, with lift-off"
   generationTool="mowersim"
   variableNamingConvention="structured"
   numberOfEventIndicators="1">
   <ModelExchange modelIdentifier="Tire" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true"/>
-  <CoSimulation modelIdentifier="Tire" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canHandleVariableCommunicationStepSize="true"/>
+  <CoSimulation modelIdentifier="Tire" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>

@@ -109,14 +109,17 @@ void LinearStructureModel::assemble(StructuralModel structure, std::vector<Spars
 }
 
 bool LinearStructureModel::advance_exact(double h, const Eigen::VectorXd& u,
-                                         Eigen::VectorXd& x) const {
+                                         const Eigen::VectorXd& du, Eigen::VectorXd& x) const {
   if (!modal_ok_) return false;
   const int n = num_dofs_;
   if (h != cached_h_) {
     cached_exp_.resize(n);
     for (int i = 0; i < n; ++i) {
-      Eigen::Matrix3d a;
-      a << 0.0, 1.0, 0.0, -omega2_[i], -modal_c_[i], 1.0, 0.0, 0.0, 0.0;
+      Eigen::Matrix4d a;
+      a << 0.0, 1.0, 0.0, 0.0,  //
+          -omega2_[i], -modal_c_[i], 1.0, 0.0,  //
+          0.0, 0.0, 0.0, 1.0,  //
+          0.0, 0.0, 0.0, 0.0;
       cached_exp_[i] = (a * h).exp();
     }
     cached_h_ = h;
@@ -124,11 +127,12 @@ bool LinearStructureModel::advance_exact(double h, const Eigen::VectorXd& u,
   const Eigen::VectorXd eta = phi_t_m_ * x.head(n);
   const Eigen::VectorXd eta_dot = phi_t_m_ * x.tail(n);
   const Eigen::VectorXd p = modal_b_ * u + modal_g_;
+  const Eigen::VectorXd dp = du.size() ? Eigen::VectorXd(modal_b_ * du) : Eigen::VectorXd::Zero(n);
   Eigen::VectorXd eta1(n), eta_dot1(n);
   for (int i = 0; i < n; ++i) {
-    const Eigen::Matrix3d& e = cached_exp_[i];
-    eta1[i] = e(0, 0) * eta[i] + e(0, 1) * eta_dot[i] + e(0, 2) * p[i];
-    eta_dot1[i] = e(1, 0) * eta[i] + e(1, 1) * eta_dot[i] + e(1, 2) * p[i];
+    const Eigen::Matrix4d& e = cached_exp_[i];
+    eta1[i] = e(0, 0) * eta[i] + e(0, 1) * eta_dot[i] + e(0, 2) * p[i] + e(0, 3) * dp[i];
+    eta_dot1[i] = e(1, 0) * eta[i] + e(1, 1) * eta_dot[i] + e(1, 2) * p[i] + e(1, 3) * dp[i];
   }
   x.head(n) = phi_ * eta1;
   x.tail(n) = phi_ * eta_dot1;

@@ -25,10 +25,12 @@ class LinearStructureModel : public Model {
   Eigen::SparseMatrix<double> jacobian(double t, const Eigen::VectorXd& x,
                                        const Eigen::VectorXd& u) const override;
   bool linear() const override { return true; }
-  // Exact zero-order-hold step through the undamped modes when C is proportional (diagonal in
-  // modal coordinates, e.g. Rayleigh damping): each mode q_i'' + c_i q_i' + w_i^2 q_i = p_i is
-  // advanced with the exponential of its 3 x 3 augmented matrix.
-  bool advance_exact(double h, const Eigen::VectorXd& u, Eigen::VectorXd& x) const override;
+  // Exact step through the undamped modes when C is proportional (diagonal in modal
+  // coordinates, e.g. Rayleigh damping): each mode q_i'' + c_i q_i' + w_i^2 q_i = p_i + p'_i s,
+  // with the load varying linearly over the step, is advanced with the exponential of its
+  // 4 x 4 augmented matrix [q, q', p, p'].
+  bool advance_exact(double h, const Eigen::VectorXd& u, const Eigen::VectorXd& du,
+                     Eigen::VectorXd& x) const override;
 
   const StructuralModel& structure() const { return structure_; }
   int num_dofs() const { return num_dofs_; }
@@ -69,7 +71,7 @@ class LinearStructureModel : public Model {
   Eigen::VectorXd omega2_;   // w_i^2, rad^2/s^2
   Eigen::VectorXd modal_c_;  // c_i = phi_i^T C phi_i, 1/s
   mutable double cached_h_ = -1.0;
-  mutable std::vector<Eigen::Matrix3d> cached_exp_;
+  mutable std::vector<Eigen::Matrix4d> cached_exp_;
 };
 
 }  // namespace mowersim::core

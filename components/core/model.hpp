@@ -61,11 +61,13 @@ class Model {
   // True if f and g are linear in x and u (the Jacobian never changes after setup).
   virtual bool linear() const { return false; }
 
-  // Advances x over h with the inputs u held constant, exactly (to rounding), if the model
-  // knows how (linear structures with proportional damping do, through their modes). Returns
-  // false if it does not; the co-simulation layer then integrates numerically.
-  virtual bool advance_exact(double h, const Eigen::VectorXd& u, Eigen::VectorXd& x) const {
-    (void)h, (void)u, (void)x;
+  // Advances x over h with the inputs varying linearly, u(t0 + s) = u + du s (du = 0: held),
+  // exactly (to rounding), if the model knows how (linear structures with proportional damping
+  // do, through their modes). Returns false if it does not; the co-simulation layer then
+  // integrates numerically.
+  virtual bool advance_exact(double h, const Eigen::VectorXd& u, const Eigen::VectorXd& du,
+                             Eigen::VectorXd& x) const {
+    (void)h, (void)u, (void)du, (void)x;
     return false;
   }
 

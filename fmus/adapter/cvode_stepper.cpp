@@ -20,8 +20,10 @@ struct CvodeStepper::Impl {
   SUNMatrix jac = nullptr;
   SUNLinearSolver solver = nullptr;
   void* mem = nullptr;
-  Eigen::VectorXd u;
+  Eigen::VectorXd u0, du, u;  // u = u0 + du (t - t0), set by input_at
+  double t0 = 0.0;
   Eigen::VectorXd xbuf;
+  void input_at(double t) { u = du.size() ? Eigen::VectorXd(u0 + du * (t - t0)) : u0; }
 
   Impl(const core::Model& m, int num_states, double tol) : model(m), n(num_states), rtol(tol) {}
   ~Impl() {
@@ -39,6 +41,7 @@ struct CvodeStepper::Impl {
       self->xbuf = ym;
       Eigen::Map<Eigen::VectorXd> dm(N_VGetArrayPointer(ydot), self->n);
       Eigen::VectorXd dx(self->n);
+      self->input_at(t);
       self->model.derivatives(t, self->xbuf, self->u, dx);
       dm = dx;
       return 0;
@@ -52,6 +55,7 @@ struct CvodeStepper::Impl {
     auto* self = static_cast<Impl*>(data);
     try {
       self->xbuf = Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(yv), self->n);
+      self->input_at(t);
       const Eigen::SparseMatrix<double> full = self->model.jacobian(t, self->xbuf, self->u);
       SUNMatZero(j);
       for (int c = 0; c < self->n; ++c) {
@@ -70,6 +74,7 @@ struct CvodeStepper::Impl {
     try {
       self->xbuf = Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(yv), self->n);
       Eigen::VectorXd z(self->model.num_event_indicators());
+      self->input_at(t);
       self->model.event_indicators(t, self->xbuf, self->u, z);
       for (int i = 0; i < z.size(); ++i) g[i] = z[i];
       return 0;
@@ -113,10 +118,13 @@ CvodeStepper::CvodeStepper(const core::Model& model, int num_states, double rela
 
 CvodeStepper::~CvodeStepper() = default;
 
-void CvodeStepper::step(double t, double h, const Eigen::VectorXd& u, Eigen::VectorXd& x,
-                        const EventCallback& on_event) {
+void CvodeStepper::step(double t, double h, const Eigen::VectorXd& u, const Eigen::VectorXd& du,
+                        Eigen::VectorXd& x, const EventCallback& on_event) {
   Impl& s = *impl_;
-  s.u = u;
+  s.u0 = u;
+  s.du = du;
+  s.t0 = t;
+  s.input_at(t);
   Eigen::Map<Eigen::VectorXd>(N_VGetArrayPointer(s.y), s.n) = x;
   // Inputs change at communication points: restart the multistep history there.
   check(CVodeReInit(s.mem, t, s.y), "CVodeReInit");

@@ -20,10 +20,11 @@ class CvodeStepper {
   CvodeStepper(const CvodeStepper&) = delete;
   CvodeStepper& operator=(const CvodeStepper&) = delete;
 
-  // Integrates x from t to t + h with u held. Throws std::runtime_error with CVODE's flag name
+  // Integrates x from t to t + h. Throws std::runtime_error with CVODE's flag name
   // if the integration fails.
-  void step(double t, double h, const Eigen::VectorXd& u, Eigen::VectorXd& x,
-            const EventCallback& on_event);
+  // Inputs vary linearly over the step: u(t + s) = u + du s.
+  void step(double t, double h, const Eigen::VectorXd& u, const Eigen::VectorXd& du,
+            Eigen::VectorXd& x, const EventCallback& on_event);
 
  private:
   struct Impl;

@@ -55,7 +55,7 @@ const char* type_name(Type t) {
 struct Instance::Snapshot {
   unsigned state = 0;
   double time = 0.0;
-  Eigen::VectorXd x, u, event_signs;
+  Eigen::VectorXd x, u, du, event_signs;
   std::vector<double> reals;
   std::vector<char> bools;
   std::vector<std::string> strings;
@@ -74,6 +74,7 @@ Instance::Instance(std::string name, fmi2Type type, std::string resource_dir,
   model_->declare(table_);
   x_ = Eigen::VectorXd::Zero(table_.num_states());
   u_ = Eigen::VectorXd::Zero(table_.num_inputs());
+  du_ = u_;
   y_ = Eigen::VectorXd::Zero(table_.num_outputs());
   dx_ = Eigen::VectorXd::Zero(table_.num_states());
   z_ = Eigen::VectorXd::Zero(model_->num_event_indicators());
@@ -249,6 +250,7 @@ fmi2Status Instance::reset() {
   }
   x_.setZero();
   u_.setZero();
+  du_.setZero();
   time_ = 0.0;
   tolerance_ = 1e-8;
   setup_done_ = false;
@@ -492,6 +494,7 @@ void Instance::capture(Snapshot& s) const {
   s.time = time_;
   s.x = x_;
   s.u = u_;
+  s.du = du_;
   s.event_signs = event_signs_;
   s.reals.clear();
   s.bools.clear();
@@ -525,6 +528,7 @@ void Instance::restore(const Snapshot& s) {
   time_ = s.time;
   x_ = s.x;
   u_ = s.u;
+  du_ = s.du;
   event_signs_ = s.event_signs;
   outputs_valid_ = derivatives_valid_ = false;
   if (!setup_done_) jacobian_valid_ = false;
@@ -566,7 +570,7 @@ fmi2Status Instance::free_fmu_state(fmi2FMUstate* state) {
 }
 
 namespace {
-constexpr char kMagic[4] = {'M', 'W', 'S', '1'};
+constexpr char kMagic[4] = {'M', 'W', 'S', '2'};
 
 class Writer {
  public:
@@ -635,6 +639,7 @@ std::vector<char> encode(const Instance&, const auto& s) {
   w.f64(s.time);
   w.vec(s.x);
   w.vec(s.u);
+  w.vec(s.du);
   w.vec(s.event_signs);
   w.u64(s.reals.size());
   for (double r : s.reals) w.f64(r);
@@ -691,6 +696,7 @@ fmi2Status Instance::deserialize(const fmi2Byte bytes[], size_t size, fmi2FMUsta
     s->time = r.f64();
     s->x = r.vec(x_.size(), "states");
     s->u = r.vec(u_.size(), "inputs");
+    s->du = r.vec(u_.size(), "input derivatives");
     s->event_signs = r.vec(z_.size(), "event indicators");
     const std::uint64_t nr = r.u64();
     if (nr != default_reals_.size()) throw std::runtime_error("wrong number of Real parameters");
@@ -912,13 +918,30 @@ fmi2Status Instance::get_nominals(fmi2Real x[], size_t n) {
 
 // ---- co-simulation --------------------------------------------------------------------------
 
-fmi2Status Instance::set_real_input_derivatives(const fmi2ValueReference[], size_t n,
-                                                const fmi2Integer[], const fmi2Real[]) {
-  MOWERSIM_REQUIRE_CS("fmi2SetRealInputDerivatives");
+fmi2Status Instance::set_real_input_derivatives(const fmi2ValueReference vr[], size_t n,
+                                                const fmi2Integer order[], const fmi2Real value[]) {
+  const char* fn = "fmi2SetRealInputDerivatives";
+  MOWERSIM_REQUIRE_CS(fn);
+  if (!allowed(kInstantiated | kInitializationMode | kStepComplete, fn)) return fmi2Error;
   if (n == 0) return fmi2OK;
-  return fail(
-      "fmi2SetRealInputDerivatives: inputs are held constant over a step "
-      "(canInterpolateInputs=false)");
+  if (check_pointer(vr, "vr", fn) != fmi2OK || check_pointer(order, "order", fn) != fmi2OK ||
+      check_pointer(value, "value", fn) != fmi2OK)
+    return fmi2Error;
+  for (size_t i = 0; i < n; ++i) {
+    const Variable* v = variable(vr[i], fn);
+    if (!v) return fmi2Error;
+    if (v->role != Role::input) return fail(std::string(fn) + ": '" + v->name + "' is not an input");
+    if (order[i] != 1) {
+      return fail(std::string(fn) + ": order " + std::to_string(order[i]) + " for '" + v->name +
+                  "'; this FMU interpolates inputs linearly (maxInputDerivativeOrder 1)");
+    }
+    if (!std::isfinite(value[i])) {
+      return fail(std::string(fn) + ": derivative " + fmt(value[i]) + " of '" + v->name +
+                  "' is not finite");
+    }
+  }
+  for (size_t i = 0; i < n; ++i) du_[table_.variables()[vr[i]].index] = value[i];
+  return fmi2OK;
 }
 
 fmi2Status Instance::get_real_output_derivatives(const fmi2ValueReference[], size_t n,
@@ -943,9 +966,9 @@ fmi2Status Instance::do_step(double t, double h) {
   if (!ensure_setup("fmi2DoStep")) return fmi2Error;
   if (h == 0.0) return fmi2OK;
   try {
-    if (!model_->advance_exact(h, u_, x_)) {
+    if (!model_->advance_exact(h, u_, du_, x_)) {
       if (!stepper_) stepper_ = std::make_unique<CvodeStepper>(*model_, x_.size(), tolerance_);
-      stepper_->step(time_, h, u_, x_, [this](int i, bool rising, double te) {
+      stepper_->step(time_, h, u_, du_, x_, [this](int i, bool rising, double te) {
         log(fmi2OK, kCatEvents, model_->event_name(i, rising) + " at t = " + fmt(te) + " s");
       });
     }
@@ -953,6 +976,9 @@ fmi2Status Instance::do_step(double t, double h) {
     return fail("fmi2DoStep at t = " + fmt(t) + " s: " + e.what());
   }
   time_ = t + h;
+  // The inputs reached u + du h; the rates apply to one step (set them again for the next).
+  u_ += du_ * h;
+  du_.setZero();
   outputs_valid_ = derivatives_valid_ = false;
   if (!model_->linear()) jacobian_valid_ = false;
   record_event_signs();

@@ -117,7 +117,7 @@ class Instance {
   unsigned state_ = kInstantiated;
   double time_ = 0.0;
   double tolerance_ = 1e-8;
-  Eigen::VectorXd x_, u_, y_, dx_, z_;
+  Eigen::VectorXd x_, u_, du_, y_, dx_, z_;  // du_: input rates for the next step
   Eigen::VectorXd event_signs_;
   bool setup_done_ = false;
   bool outputs_valid_ = false;

@@ -176,7 +176,8 @@ std::string model_description_xml(const FmuInfo& info, const core::Model& model,
   o << "  <ModelExchange modelIdentifier=\"" << escape(info.identifier) << "\"" << caps
     << "/>\n";
   o << "  <CoSimulation modelIdentifier=\"" << escape(info.identifier) << "\"" << caps
-    << " canHandleVariableCommunicationStepSize=\"true\"/>\n";
+    << " canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"true\""
+       " maxOutputDerivativeOrder=\"0\"/>\n";
   o << "  <UnitDefinitions>\n";
   for (const std::string& u : used_units) {
     o << "    <Unit name=\"" << escape(u) << "\">" << base_unit_xml(unit_table().at(u))

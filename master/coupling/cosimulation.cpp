@@ -81,7 +81,11 @@ void CoSimulation::gather(const std::vector<int>& which) {
 }
 
 Eigen::VectorXd CoSimulation::interface_residual() const {
-  return assembly_.g() * (yv_ + (2.0 / options_.step) * y_);
+  // Position level: G Y(t+h) / h (m/s). The combination G Y' + (2/h) G Y, deadbeat for a rigid
+  // mass, makes the error grow by about -1.7 per step at the stiff ports of a flexible
+  // component (tests/coupling/flexible_case_test.cpp); the position-level residual keeps every
+  // case bounded (velocity errors are not damped by the scheme, only by the components).
+  return assembly_.g() * y_ / options_.step;
 }
 
 void CoSimulation::build_interface_jacobian(const Eigen::VectorXd& r0) {

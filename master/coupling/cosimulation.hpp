@@ -3,8 +3,8 @@
 // constant; per step
 //   1. predict lambda (held from the last step), save every subsystem's state;
 //   2. step every subsystem with w = G^T lambda (+ bushings from the start-of-step motion);
-//   3. residual r = G Y'(t+h) + (2/h) G Y(t+h)  (m/s; for a double integrator under a held force
-//      this combination drives position and velocity errors to zero in two steps);
+//   3. residual r = G Y(t+h) / h  (m/s; position level: bounded for rigid and flexible ports,
+//      docs/coupling.md explains why not the combination with G Y');
 //   4. lambda -= J^-1 r with J = dr/dlambda, found once by finite differences over one step with
 //      rollback (exact for linear components at a fixed step) and factored once;
 //   5. restore, re-step; repeat 4-5 while |r| > tolerance (at most max_iterations).

@@ -250,6 +250,13 @@ void FmuInstance::set_string(const std::string& name, const std::string& value) 
   const fmi2String v = value.c_str();
   check(raw().SetString(component_, &r, 1, &v), "fmi2SetString");
 }
+void FmuInstance::set_real_input_derivatives(const std::vector<fmi2ValueReference>& vrs,
+                                             const std::vector<double>& values) {
+  const std::vector<fmi2Integer> order(vrs.size(), 1);
+  check(raw().SetRealInputDerivatives(component_, vrs.data(), vrs.size(), order.data(),
+                                      values.data()),
+        "fmi2SetRealInputDerivatives");
+}
 void FmuInstance::do_step(double t, double h) {
   check(raw().DoStep(component_, t, h, fmi2True), "fmi2DoStep");
 }

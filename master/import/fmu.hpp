@@ -141,6 +141,9 @@ class FmuInstance {
   bool get_boolean(const std::string& name) const;
   void set_boolean(const std::string& name, bool value);
   void set_string(const std::string& name, const std::string& value);
+  // First derivatives (order 1) of the inputs over the next step.
+  void set_real_input_derivatives(const std::vector<fmi2ValueReference>& vrs,
+                                  const std::vector<double>& values);
   void do_step(double t, double h);
   // Model exchange.
   void enter_continuous_time_mode();

@@ -64,9 +64,39 @@ TEST(LinearStructureModel, ExactStepEqualsMatrixExponentialOfTheWholeSystem) {
   u[2] = 40.0;
   for (double h : {1e-3, 0.05, 0.7}) {
     Eigen::VectorXd xe = x;
-    ASSERT_TRUE(chain.advance_exact(h, u, xe));
+    ASSERT_TRUE(chain.advance_exact(h, u, Eigen::VectorXd::Zero(6), xe));
     const Eigen::VectorXd ref = expm_reference(chain, 6, 6, x, u, h);
     // Both are exact; the difference is rounding in the eigen-decomposition and expm.
+    EXPECT_LE((xe - ref).cwiseAbs().maxCoeff(), 1e-11 * ref.cwiseAbs().maxCoeff()) << "h = " << h;
+  }
+}
+
+TEST(LinearStructureModel, ExactStepWithLinearlyVaryingLoadEqualsMatrixExponential) {
+  // Reference: the whole system with the input as two extra states [u; du], u' = du, du' = 0.
+  Chain chain(0.5, 2e-4, true);
+  VariableTable t;
+  chain.declare(t);
+  chain.setup({});
+  Eigen::VectorXd x(6);
+  x << 1e-3, -2e-3, 5e-4, 0.01, 0.0, -0.02;
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(6), du = Eigen::VectorXd::Zero(6);
+  u[2] = 40.0;
+  du[2] = -3000.0;  // N/s
+  const Eigen::MatrixXd j = Eigen::MatrixXd(chain.jacobian(0, x, u));
+  const Eigen::MatrixXd a = j.topLeftCorner(6, 6), b = j.topRightCorner(6, 6);
+  Eigen::VectorXd f0(6);
+  chain.derivatives(0, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6), f0);  // gravity
+  Eigen::MatrixXd aug = Eigen::MatrixXd::Zero(19, 19);
+  aug.block(0, 0, 6, 6) = a;
+  aug.block(0, 6, 6, 6) = b;
+  aug.block(6, 12, 6, 6) = Eigen::MatrixXd::Identity(6, 6);
+  aug.block(0, 18, 6, 1) = f0;
+  Eigen::VectorXd z0(19);
+  z0 << x, u, du, 1.0;
+  for (double h : {1e-3, 0.05}) {
+    const Eigen::VectorXd ref = ((aug * h).exp() * z0).head(6);
+    Eigen::VectorXd xe = x;
+    ASSERT_TRUE(chain.advance_exact(h, u, du, xe));
     EXPECT_LE((xe - ref).cwiseAbs().maxCoeff(), 1e-11 * ref.cwiseAbs().maxCoeff()) << "h = " << h;
   }
 }
@@ -77,7 +107,7 @@ TEST(LinearStructureModel, NonProportionalDampingHasNoExactStep) {
   chain.declare(t);
   chain.setup({});
   Eigen::VectorXd x = Eigen::VectorXd::Zero(6);
-  EXPECT_FALSE(chain.advance_exact(1e-3, Eigen::VectorXd::Zero(6), x));
+  EXPECT_FALSE(chain.advance_exact(1e-3, Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6), x));
 }
 
 }  // namespace

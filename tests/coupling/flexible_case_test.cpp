@@ -282,6 +282,23 @@ TEST(FlexibleCase, StrongCouplingStartsAtTightTolerances) {
 // scheme, not the FMUs: for a stiff flexible port the held-force step map has a zero outside the
 // unit circle (the nilpotency argument of docs/coupling.md holds for double integrators only).
 // At h = 0.1 ms it stays bounded (violation 4e-6 .. 8e-6 m), at 10 us 1.4e-7 m.
+// What the position-level co-simulation achieves today on the flexible case: joints rigid to
+// 1e-6 and a bounded transient, but 10 % (not 1 %) from the strong coupling (velocity errors
+// at the stiff beam ends are not damped by the scheme). The 1 % claim stays below, disabled.
+TEST(FlexibleCase, CoSimulationAtOneMillisecondStaysRigidAndBounded) {
+  require_beam_fmu();
+  auto a = flexible_vehicle(true);
+  const StaticEquilibrium eq = solve_static_equilibrium(*a, a->start_states());
+  const Trajectory strong = run_strong(*a, eq, kTransient);
+  const Trajectory cosim = run_cosim(*a, eq, kTransient, 1e-3);
+  ASSERT_EQ(strong.y.size(), cosim.y.size());
+  const Eigen::Vector4d dev = deviation(strong, cosim);
+  std::printf("  deviation from strong coupling: %.3f %.3f %.3f %.3f of the peaks\n", dev[0],
+              dev[1], dev[2], dev[3]);
+  for (int c = 0; c < 4; ++c) EXPECT_LT(dev[c], 0.15) << kFollowed[c];
+  EXPECT_LT(cosim.violation, 1e-6);  // m or rad
+}
+
 TEST(FlexibleCase, DISABLED_CoSimulationAtOneMillisecondAgreesWithStrongCoupling) {
   require_beam_fmu();
   auto a = flexible_vehicle(true);

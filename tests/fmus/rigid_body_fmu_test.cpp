@@ -81,3 +81,42 @@ TEST(RigidBodyFmu, FallsFreelyUnderGravity) {
 
 }  // namespace
 }  // namespace mowersim::testing
+
+namespace mowersim::testing {
+namespace {
+
+// First-order hold of inputs (fmi2SetRealInputDerivatives, order 1): a force F0 + F' t gives
+// z = (F0 t^2 / 2 + F' t^3 / 6) / m exactly.
+TEST(RigidBodyFmu, LinearlyInterpolatedInputGivesTheCubicClosedForm) {
+  const import::Fmu fmu(fmu_path("RigidBody"));
+  import::FmuInstance cs(fmu, "ramp", fmi2CoSimulation);
+  cs.setup_experiment();
+  cs.enter_initialization_mode();
+  cs.set_boolean("gravity", false);
+  cs.set_real("mass", 2.0);
+  cs.exit_initialization_mode();
+  const double f0 = 3.0, rate = 40.0, h = 0.25;  // N, N/s, s
+  cs.set_real("p1.fz", f0);
+  cs.set_real_input_derivatives({cs.vr("p1.fz")}, {rate});
+  cs.do_step(0.0, h);
+  EXPECT_NEAR(cs.get_real("q.cog.uz"), (f0 * h * h / 2 + rate * h * h * h / 6) / 2.0, 1e-14);
+  EXPECT_NEAR(cs.get_real("p1.fz"), f0 + rate * h, 1e-12);  // the input reached its end value
+  cs.do_step(h, h);  // the rate applied to one step only: the force is now held
+  const double v1 = (f0 * h + rate * h * h / 2) / 2.0;
+  const double z1 = (f0 * h * h / 2 + rate * h * h * h / 6) / 2.0;
+  EXPECT_NEAR(cs.get_real("q.cog.uz"), z1 + v1 * h + (f0 + rate * h) * h * h / 4.0, 1e-14);
+}
+
+TEST(RigidBodyFmu, SecondOrderInputDerivativeIsRefused) {
+  const import::Fmu fmu(fmu_path("RigidBody"));
+  import::FmuInstance cs(fmu, "order", fmi2CoSimulation);
+  cs.initialize();
+  const fmi2ValueReference vr = cs.vr("p1.fz");
+  const fmi2Integer order = 2;
+  const double v = 1.0;
+  EXPECT_EQ(fmu.functions().SetRealInputDerivatives(cs.component(), &vr, 1, &order, &v), fmi2Error);
+  EXPECT_NE(cs.last_message().find("order 2 for 'p1.fz'"), std::string::npos) << cs.last_message();
+}
+
+}  // namespace
+}  // namespace mowersim::testing
