@@ -72,6 +72,9 @@ void Tire::setup(const core::ModelContext&) {
 }
 
 double Tire::contact_force(const Eigen::VectorXd& x) const {
+  // No force above the ground, even when the wheel moves down fast: the damper acts only while
+  // the tire is compressed.
+  if (x[kZ] >= 0.0) return 0.0;
   return std::max(0.0, -radial_stiffness_ * x[kZ] - damping_ * x[kVz]);
 }
 
@@ -109,7 +112,7 @@ Eigen::SparseMatrix<double> Tire::jacobian(double, const Eigen::VectorXd& x,
   // Rows [x'; y], columns [x; u]. In contact dF/dz = -k, dF/dvz = -c; lifted off both are 0
   // (kept as explicit zeros: the pattern does not change).
   const int nx = kNumStates;
-  const bool contact = -radial_stiffness_ * x[kZ] - damping_ * x[kVz] > 0.0;
+  const bool contact = contact_force(x) > 0.0;
   const double dfdz = contact ? -radial_stiffness_ : 0.0;
   const double dfdv = contact ? -damping_ : 0.0;
   const int ny = hub_.output_offset + core::kPortOutputs + 1;
@@ -135,13 +138,15 @@ Eigen::SparseMatrix<double> Tire::jacobian(double, const Eigen::VectorXd& x,
 
 void Tire::event_indicators(double, const Eigen::VectorXd& x, const Eigen::VectorXd&,
                             Eigen::Ref<Eigen::VectorXd> z) const {
-  // Spring-damper force before clipping, N: positive in contact, negative in the air.
-  z[0] = -radial_stiffness_ * x[kZ] - damping_ * x[kVz];
+  // Contact needs compression (-k z > 0) and a compressive spring-damper force: the first
+  // term crosses zero at touchdown, the second at lift-off.
+  const double spring = -radial_stiffness_ * x[kZ];
+  z[0] = std::min(spring, spring - damping_ * x[kVz]);
 }
 
 std::string Tire::event_name(int, bool rising) const {
-  return rising ? "tire touchdown (contact force rises from zero)"
-                : "tire lift-off (contact force would become tensile, set to zero)";
+  return rising ? "tire touchdown (the wheel reaches the ground)"
+                : "tire lift-off (the contact force reaches zero)";
 }
 
 }  // namespace mowersim::tire

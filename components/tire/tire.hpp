@@ -5,7 +5,8 @@
 // side walls and static friction, paper section 2.3); the ground reacts hub.fy and hub.mz.
 //
 // Vertical contact force, compression positive (never tensile: the tire lifts off):
-//   F = max(0, -k z - c z'),   c = 2 zeta sqrt(k m_wheel)
+//   F = max(0, -k z - c z')  while the tire is compressed (z < 0),  F = 0  above the ground,
+//   c = 2 zeta sqrt(k m_wheel)
 // z is measured from the undeformed tire. "Critical" damping is that of the wheel mass on the
 // tire spring (the wheel-hop mode), as in the paper's "10 % of the critical wheel damping"
 // (Pacejka 2005): it is the only mass the tire itself knows, so the damping constant is a
@@ -31,6 +32,7 @@ class Tire : public core::Model {
                Eigen::Ref<Eigen::VectorXd> y) const override;
   Eigen::SparseMatrix<double> jacobian(double t, const Eigen::VectorXd& x,
                                        const Eigen::VectorXd& u) const override;
+  // min(-k z, -k z - c z') (N): positive exactly while the tire is in contact.
   int num_event_indicators() const override { return 1; }
   void event_indicators(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                         Eigen::Ref<Eigen::VectorXd> z) const override;

@@ -94,25 +94,29 @@ TEST(TireFmu, SettlesToStaticPreloadUnderGravity) {
 TEST(TireFmu, LiftOffKeepsContactForceCompressiveAndIsLogged) {
   const Fmu fmu(fmu_path("Tire"));
   FmuInstance cs(fmu, "drop", fmi2CoSimulation, /*logging=*/true);
-  const double drop = 0.02;  // m above the undeformed tire
+  const double drop = 0.02;  // m above the undeformed tire, default 10 % damping
   cs.setup_experiment(0.0, 1e-10);
   cs.enter_initialization_mode();
-  cs.set_real("damping_ratio", 0.0);  // undamped: touchdown exactly at z = 0
   cs.set_real("z", drop);
   cs.exit_initialization_mode();
   const double h = 1e-3;
-  double min_force = 0.0;
+  double min_force = 0.0, force_in_air = 0.0;
   for (int i = 0; i < 400; ++i) {
     cs.do_step(i * h, h);
-    min_force = std::min(min_force, cs.get_real("contact_force"));
+    const double f = cs.get_real("contact_force");
+    min_force = std::min(min_force, f);
+    if (cs.get_real("hub.z") > 0.0) force_in_air = std::max(force_in_air, std::abs(f));
   }
   EXPECT_GE(min_force, 0.0);
+  EXPECT_EQ(force_in_air, 0.0);  // no force before the wheel reaches the ground, damper or not
   std::vector<std::string> events;
   for (const auto& m : cs.messages())
     if (m.category == "logEvents") events.push_back(m.text);
   ASSERT_GE(events.size(), 2u);
-  EXPECT_THAT(events[0], ::testing::HasSubstr("touchdown"));
-  EXPECT_THAT(events[1], ::testing::HasSubstr("lift-off"));
+  EXPECT_THAT(events[0], ::testing::HasSubstr("touchdown (the wheel reaches the ground)"));
+  bool lift_off = false;
+  for (std::size_t i = 1; i < events.size(); ++i) lift_off |= events[i].find("lift-off") != std::string::npos;
+  EXPECT_TRUE(lift_off);
   // First touchdown of a free fall from rest: t = sqrt(2 drop / g).
   const double t_touch = std::stod(events[0].substr(events[0].find("t = ") + 4));
   EXPECT_NEAR(t_touch, std::sqrt(2 * drop / kG), 1e-6);
