@@ -103,28 +103,6 @@ void initialize_beam(FmuInstance& f, const BeamParameters& p, bool gravity = fal
   f.exit_initialization_mode();
 }
 
-// Positions in Roles::states (= rows of the derivatives) of q.<dof> and v.<dof>, for the DOF in
-// the component's order.
-struct StateIndex {
-  std::vector<int> q, v;
-};
-StateIndex state_index(const import::ModelDescription& md, const Roles& r,
-                       const std::vector<std::string>& dofs) {
-  std::map<std::string, int> position;
-  for (std::size_t i = 0; i < r.states.size(); ++i) {
-    for (const auto& v : md.variables) {
-      if (v.type == import::VariableType::real && v.value_reference == r.states[i]) {
-        position[v.name] = static_cast<int>(i);
-      }
-    }
-  }
-  StateIndex s;
-  for (const auto& d : dofs) {
-    s.q.push_back(position.at("q." + d));
-    s.v.push_back(position.at("v." + d));
-  }
-  return s;
-}
 
 // Eigenvalues lambda = omega^2 of the generalized problem K phi = lambda M phi, ascending.
 Eigen::VectorXd reference_omega2(const core::StructuralModel& m) {

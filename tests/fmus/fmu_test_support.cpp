@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <random>
 #include <stdexcept>
 
@@ -126,6 +127,24 @@ std::vector<double> integrate_me(import::FmuInstance& me, double t0, double t1, 
   me.set_time(t1);
   me.set_states(x);
   return x;
+}
+
+StateIndex state_index(const import::ModelDescription& md, const Roles& r,
+                       const std::vector<std::string>& dofs) {
+  std::map<std::string, int> position;
+  for (std::size_t i = 0; i < r.states.size(); ++i) {
+    for (const auto& v : md.variables) {
+      if (v.type == import::VariableType::real && v.value_reference == r.states[i]) {
+        position[v.name] = static_cast<int>(i);
+      }
+    }
+  }
+  StateIndex s;
+  for (const auto& d : dofs) {
+    s.q.push_back(position.at("q." + d));
+    s.v.push_back(position.at("v." + d));
+  }
+  return s;
 }
 
 Eigen::MatrixXd jacobian_from_fmu(const import::FmuInstance& fmu, const Roles& r) {

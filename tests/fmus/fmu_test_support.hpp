@@ -31,6 +31,14 @@ Roles roles_of(const import::ModelDescription& md);
 // FMU's own stepping code), relative tolerance rtol; fires no events. Returns the states.
 std::vector<double> integrate_me(import::FmuInstance& me, double t0, double t1, double rtol);
 
+// Positions in Roles::states (= rows of the derivatives) of q.<dof> and v.<dof> of a structure
+// FMU, for the DOF names given (e.g. "n3.uz"). Throws std::out_of_range for an unknown DOF.
+struct StateIndex {
+  std::vector<int> q, v;
+};
+StateIndex state_index(const import::ModelDescription& md, const Roles& r,
+                       const std::vector<std::string>& dofs);
+
 // Dense Jacobian d[der; outputs]/d[states; inputs] from directional derivatives, one column per
 // known.
 Eigen::MatrixXd jacobian_from_fmu(const import::FmuInstance& fmu, const Roles& r);

@@ -63,27 +63,6 @@ void initialize_plate(FmuInstance& f, const std::string& resource_path = "", boo
   f.exit_initialization_mode();
 }
 
-// Positions in Roles::states (= rows of the derivatives) of q.<dof> and v.<dof>.
-struct StateIndex {
-  std::vector<int> q, v;
-};
-StateIndex state_index(const import::ModelDescription& md, const Roles& r,
-                       const std::vector<std::string>& dofs) {
-  std::map<std::string, int> position;
-  for (std::size_t i = 0; i < r.states.size(); ++i) {
-    for (const auto& v : md.variables) {
-      if (v.type == import::VariableType::real && v.value_reference == r.states[i]) {
-        position[v.name] = static_cast<int>(i);
-      }
-    }
-  }
-  StateIndex s;
-  for (const auto& d : dofs) {
-    s.q.push_back(position.at("q." + d));
-    s.v.push_back(position.at("v." + d));
-  }
-  return s;
-}
 
 // omega^2 of K phi = omega^2 M phi, ascending.
 Eigen::VectorXd resource_omega2(const core::StructuralModel& m) {
