@@ -7,6 +7,7 @@
 
 #include "master/cli/commands.hpp"
 #include "master/cli/demo.hpp"
+#include "master/cli/modes_command.hpp"
 
 namespace {
 std::filesystem::path default_fmu_dir() {
@@ -60,6 +61,13 @@ int main(int argc, char** argv) {
   an->add_option("--out", an_out, "Output folder");
   an->add_option("--stop-time", an_stop, "Transient length, s");
 
+  ModesOptions modes_options;
+  CLI::App* modes_cmd = nullptr;
+  add_modes_command(app, modes_options, modes_cmd);
+  CalibrateOptions calibrate_options;
+  CLI::App* calibrate_cmd = nullptr;
+  add_calibrate_command(app, calibrate_options, calibrate_cmd);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (demo->parsed()) return run_demo(fmu_dir, demo_out);
@@ -70,6 +78,8 @@ int main(int argc, char** argv) {
     }
     if (lin->parsed()) return linearize(lin_ssd, lin_out);
     if (an->parsed()) return analyze(an_ssd, an_out, an_stop);
+    if (modes_cmd->parsed()) return modes(modes_options);
+    if (calibrate_cmd->parsed()) return calibrate(calibrate_options);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "mowersim: error: %s\n", e.what());
     return 1;

@@ -13,6 +13,7 @@ add_library(mowersim_coupling STATIC
   strong_coupling.cpp
   cosimulation.cpp
   linearization.cpp
+  modal.cpp
 )
 target_include_directories(mowersim_coupling PUBLIC ${PROJECT_SOURCE_DIR} ${KLU_INCLUDE_DIR})
 target_link_libraries(mowersim_coupling PUBLIC

@@ -69,6 +69,22 @@ Descriptor linearize(Assembly& assembly, double t, const Eigen::VectorXd& x,
   d.b.setFromTriplets(tb.begin(), tb.end());
   d.c.resize(np, n + m);
   d.c.setFromTriplets(tc.begin(), tc.end());
+  d.port_motion = SparseMatrix(b.cp);
+  d.port_motion.conservativeResize(b.cp.rows(), n + m);
+  // A port is connected when a joint row, a bushing or a probe reads its motion.
+  Eigen::VectorXd weight = Eigen::VectorXd::Zero(b.cp.rows());
+  if (m > 0) weight += assembly.g().cwiseAbs().transpose() * Eigen::VectorXd::Ones(m);
+  if (np > 0) weight += assembly.probe_rows().cwiseAbs().transpose() * Eigen::VectorXd::Ones(np);
+  weight += assembly.bushing_stiffness().cwiseAbs() * Eigen::VectorXd::Ones(b.cp.rows());
+  for (std::size_t s = 0; s < assembly.subsystems().size(); ++s) {
+    const auto& sub = *assembly.subsystems()[s];
+    for (std::size_t k = 0; k < sub.ports().size(); ++k) {
+      const int g = assembly.port_offset(static_cast<int>(s)) + static_cast<int>(k);
+      DescriptorPort p{sub.name(), sub.ports()[k].name, sub.ports()[k].position,
+                       weight.segment(6 * g, 6).sum() > 0.0};
+      d.ports.push_back(std::move(p));
+    }
+  }
   d.z_names = assembly.state_names();
   for (const auto& s : assembly.state_names()) d.row_names.push_back("der(" + s + ")");
   for (const auto& s : assembly.multiplier_names()) {

@@ -14,9 +14,18 @@
 
 namespace mowersim::coupling {
 
+// A port of the assembly as the linearization sees it (for mode shapes and their names).
+struct DescriptorPort {
+  std::string component, port;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // reference position, m
+  bool connected = false;  // used by a joint, a bushing or a probe
+};
+
 struct Descriptor {
   int num_states = 0, num_multipliers = 0;
   SparseMatrix e, a, b, c;
+  SparseMatrix port_motion;  // 6P x (n + m): port motions [u; theta] of every port from z
+  std::vector<DescriptorPort> ports;
   std::vector<std::string> z_names;  // columns of A and E: state names then multiplier names
   std::vector<std::string> row_names;  // rows of A: "der(<state>)" then "<joint row>"
   std::vector<std::string> input_names, output_names;  // "<probe>.force", "<probe>.displacement"

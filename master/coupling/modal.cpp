@@ -1,0 +1,370 @@
+#include "master/coupling/modal.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseLU>
+#include <Spectra/GenEigsSolver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace mowersim::coupling {
+
+namespace {
+
+using Complex = std::complex<double>;
+
+// Row and column scaling of a sparse matrix by Ruiz's iteration (each pass divides rows and
+// columns by the square root of their largest entry): the descriptor's rows span K / m ~ 1e12
+// (accelerations of light beam nodes) next to the unit rows q' = v and the constraint rows, and
+// an unscaled LU picks poor pivots (the low modes came out with 1 % errors and spurious real
+// eigenvalues). Returns the scaled matrix, dr and dc such that scaled = diag(dr) m diag(dc).
+struct Scaled {
+  SparseMatrix m;
+  Eigen::VectorXd dr, dc;
+};
+Scaled equilibrate(const SparseMatrix& m, int passes = 8) {
+  Scaled s{m, Eigen::VectorXd::Ones(m.rows()), Eigen::VectorXd::Ones(m.cols())};
+  for (int pass = 0; pass < passes; ++pass) {
+    Eigen::VectorXd rmax = Eigen::VectorXd::Zero(m.rows()), cmax = Eigen::VectorXd::Zero(m.cols());
+    for (int c = 0; c < s.m.outerSize(); ++c) {
+      for (SparseMatrix::InnerIterator it(s.m, c); it; ++it) {
+        const double v = std::abs(it.value());
+        rmax[it.row()] = std::max(rmax[it.row()], v);
+        cmax[c] = std::max(cmax[c], v);
+      }
+    }
+    Eigen::VectorXd r = Eigen::VectorXd::Ones(m.rows()), k = Eigen::VectorXd::Ones(m.cols());
+    for (int i = 0; i < r.size(); ++i) if (rmax[i] > 0) r[i] = 1.0 / std::sqrt(rmax[i]);
+    for (int i = 0; i < k.size(); ++i) if (cmax[i] > 0) k[i] = 1.0 / std::sqrt(cmax[i]);
+    s.m = r.asDiagonal() * s.m * k.asDiagonal();
+    s.dr = s.dr.cwiseProduct(r);
+    s.dc = s.dc.cwiseProduct(k);
+  }
+  s.m.makeCompressed();
+  return s;
+}
+
+// y = (A - sigma E)^-1 E x: the shift-invert operator of the pencil, for Spectra. The LU is of
+// the equilibrated matrix, with one step of iterative refinement per solve.
+class ShiftInvertOperator {
+ public:
+  using Scalar = double;
+  ShiftInvertOperator(const SparseMatrix& a, const SparseMatrix& e, double sigma) : e_(e) {
+    k_ = a - sigma * e;
+    k_.makeCompressed();
+    scaled_ = equilibrate(k_);
+    lu_.analyzePattern(scaled_.m);
+    lu_.factorize(scaled_.m);
+    if (lu_.info() != Eigen::Success) {
+      throw std::runtime_error("modes: the sparse LU of A - sigma E failed (" + lu_.lastErrorMessage() +
+                               "); the linearized system is singular at the shift");
+    }
+  }
+  Eigen::Index rows() const { return e_.rows(); }
+  Eigen::Index cols() const { return e_.cols(); }
+  // (A - sigma E)^-1 b
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const {
+    const Eigen::VectorXd& dr = scaled_.dr;
+    const Eigen::VectorXd& dc = scaled_.dc;
+    Eigen::VectorXd y = dc.cwiseProduct(lu_.solve(dr.cwiseProduct(b)));
+    for (int refine = 0; refine < 2; ++refine) {
+      const Eigen::VectorXd r = b - k_ * y;
+      y += dc.cwiseProduct(lu_.solve(dr.cwiseProduct(r)));
+    }
+    return y;
+  }
+  void perform_op(const double* x_in, double* y_out) const {
+    Eigen::Map<const Eigen::VectorXd> x(x_in, e_.cols());
+    Eigen::Map<Eigen::VectorXd> y(y_out, e_.rows());
+    y = solve(e_ * x);
+  }
+  const Scaled& scaling() const { return scaled_; }
+
+ private:
+  const SparseMatrix& e_;
+  SparseMatrix k_;
+  Scaled scaled_;
+  Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu_;
+};
+
+// Residual of an eigenpair on the equilibrated pencil, |Dr (A - s E) z| / (|Dr A Dc|_F |Dc^-1 z|):
+// scale-free, so that the low modes are judged against terms of their own size, not against the
+// beam's K / m.
+double scaled_residual(const Descriptor& d, const Scaled& s, std::complex<double> ev, const Eigen::VectorXcd& z,
+                       double scaled_norm) {
+  const Eigen::VectorXcd r = d.a.cast<std::complex<double>>() * z - ev * (d.e.cast<std::complex<double>>() * z);
+  const Eigen::VectorXcd rs = s.dr.cast<std::complex<double>>().cwiseProduct(r);
+  const Eigen::VectorXcd zs = z.cwiseQuotient(s.dc.cast<std::complex<double>>());
+  return rs.norm() / (scaled_norm * zs.norm());
+}
+
+Mode make_mode(const Descriptor& d, Complex s, const Eigen::VectorXcd& z, const Scaled& scaling, double scaled_norm,
+               double zero) {
+  Mode mode;
+  mode.eigenvalue = s;
+  const double mag = std::abs(s);
+  mode.rigid = mag <= zero;
+  mode.natural_frequency_hz = mode.rigid ? 0.0 : mag / (2 * std::numbers::pi);
+  mode.damped_frequency_hz = mode.rigid ? 0.0 : std::abs(s.imag()) / (2 * std::numbers::pi);
+  mode.damping_ratio = mode.rigid || mag == 0.0 ? 0.0 : -s.real() / mag;
+  mode.residual = scaled_residual(d, scaling, s, z, scaled_norm);
+  mode.shape = z / z.norm();
+  return mode;
+}
+
+}  // namespace
+
+std::vector<Mode> sparse_modes(const Descriptor& d, SparseModalOptions o, SparseModalStats* stats) {
+  const int size = static_cast<int>(d.a.rows());
+  if (size == 0) return {};
+  if (!(o.fmax_hz > 0.0)) throw std::runtime_error("modes: fmax must be positive");
+  if (!(o.shift < 0.0)) throw std::runtime_error("modes: the shift must be negative (left of the imaginary axis)");
+  const double band = 2 * std::numbers::pi * o.fmax_hz;
+  ShiftInvertOperator op(d.a, d.e, o.shift);
+  const double scaled_norm = SparseMatrix(op.scaling().dr.asDiagonal() * d.a * op.scaling().dc.asDiagonal()).norm();
+  // Eigenvalues nearest the shift come first; all with |s| <= band are found once the farthest
+  // converged one lies beyond band + |shift| from the shift (then no in-band one can be missing).
+  const int finite = d.num_states;  // at most n finite eigenvalues
+  int nev = std::min(o.initial_count, std::max(1, finite - 2));
+  for (;;) {
+    const int ncv = std::min(size, std::max(2 * nev + 1, nev + 20));
+    Spectra::GenEigsSolver<ShiftInvertOperator> eigs(op, nev, ncv);
+    eigs.init();
+    eigs.compute(Spectra::SortRule::LargestMagn, 1000, o.tolerance);
+    if (eigs.info() != Spectra::CompInfo::Successful) {
+      throw std::runtime_error("modes: the Arnoldi iteration did not converge for " + std::to_string(nev) +
+                               " eigenvalues (" + std::to_string(eigs.num_iterations()) + " restarts)");
+    }
+    const Eigen::VectorXcd nu = eigs.eigenvalues();
+    const Eigen::MatrixXcd vec = eigs.eigenvectors();
+    if (stats) *stats = {nev, static_cast<int>(eigs.num_operations()), static_cast<int>(eigs.num_iterations()), size};
+    double farthest = 0.0;
+    for (int i = 0; i < nu.size(); ++i) farthest = std::max(farthest, 1.0 / std::abs(nu[i]));
+    const bool covered = farthest > band + std::abs(o.shift);
+    if (covered || nev >= finite - 2) {
+      std::vector<Mode> out;
+      for (int i = 0; i < nu.size(); ++i) {
+        const Complex s = o.shift + 1.0 / nu[i];
+        if (std::abs(s) > band) continue;
+        if (s.imag() < -o.zero_tolerance) continue;  // the conjugate is kept
+        out.push_back(make_mode(d, s, vec.col(i), op.scaling(), scaled_norm, o.zero_tolerance));
+      }
+      std::sort(out.begin(), out.end(), [](const Mode& a, const Mode& b) {
+        return std::abs(a.eigenvalue) < std::abs(b.eigenvalue);
+      });
+      return out;
+    }
+    nev = std::min(2 * nev, finite - 2);
+  }
+}
+
+Eigen::VectorXcd port_shape(const Descriptor& d, const Mode& mode) {
+  Eigen::VectorXcd y = d.port_motion.cast<Complex>() * mode.shape;
+  // Phase and scale: the largest translation becomes real and 1.
+  int best = -1;
+  double big = 0.0;
+  for (int p = 0; p < static_cast<int>(d.ports.size()); ++p) {
+    for (int k = 0; k < 3; ++k) {
+      const double v = std::abs(y[6 * p + k]);
+      if (v > big) big = v, best = 6 * p + k;
+    }
+  }
+  if (best >= 0) y /= y[best];
+  return y;
+}
+
+Eigen::MatrixXd mac(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b) {
+  if (a.rows() != b.rows()) {
+    throw std::invalid_argument("mac: shapes of " + std::to_string(a.rows()) + " and " +
+                                std::to_string(b.rows()) + " values");
+  }
+  Eigen::MatrixXd m(a.cols(), b.cols());
+  for (int i = 0; i < a.cols(); ++i) {
+    for (int j = 0; j < b.cols(); ++j) {
+      const double num = std::norm(a.col(i).dot(b.col(j)));
+      const double den = a.col(i).squaredNorm() * b.col(j).squaredNorm();
+      m(i, j) = den > 0.0 ? num / den : 0.0;
+    }
+  }
+  return m;
+}
+
+namespace {
+
+// Least-squares rigid motion u_i = t + theta x (r_i - c) of a point set; returns [t; theta] and
+// the share of |u|^2 it explains.
+struct RigidFit {
+  Eigen::Vector3d t, theta, centre;
+  double share = 0.0;
+  double length_x = 0.0, length_y = 0.0, length_z = 0.0;  // RMS arms about the centre
+};
+
+RigidFit rigid_fit(const std::vector<Eigen::Vector3d>& r, const std::vector<Eigen::Vector3d>& u) {
+  RigidFit f;
+  const int n = static_cast<int>(r.size());
+  f.centre.setZero();
+  for (const auto& p : r) f.centre += p / n;
+  Eigen::MatrixXd a(3 * n, 6);
+  Eigen::VectorXd b(3 * n);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d q = r[i] - f.centre;
+    Eigen::Matrix3d skew;
+    skew << 0, q.z(), -q.y(), -q.z(), 0, q.x(), q.y(), -q.x(), 0;  // theta x q = skew * theta
+    a.block<3, 3>(3 * i, 0).setIdentity();
+    a.block<3, 3>(3 * i, 3) = skew;
+    b.segment<3>(3 * i) = u[i];
+    f.length_x += q.x() * q.x() / n;
+    f.length_y += q.y() * q.y() / n;
+    f.length_z += q.z() * q.z() / n;
+  }
+  f.length_x = std::sqrt(f.length_x), f.length_y = std::sqrt(f.length_y), f.length_z = std::sqrt(f.length_z);
+  const Eigen::VectorXd sol = a.completeOrthogonalDecomposition().solve(b);
+  f.t = sol.head<3>();
+  f.theta = sol.tail<3>();
+  const double total = b.squaredNorm();
+  f.share = total > 0.0 ? 1.0 - (a * sol - b).squaredNorm() / total : 1.0;
+  return f;
+}
+
+// Winner among named measures: name, share of the winner in the sum of squares.
+std::pair<std::string, double> winner(const std::vector<std::pair<std::string, double>>& m) {
+  double sum = 0.0, best = -1.0;
+  std::string name;
+  for (const auto& [k, v] : m) {
+    sum += v * v;
+    if (v > best) best = v, name = k;
+  }
+  return {name, sum > 0.0 ? best * best / sum : 0.0};
+}
+
+std::pair<std::string, double> rigid_kind(const RigidFit& f) {
+  const double lx = std::max(f.length_x, 1e-3), ly = std::max(f.length_y, 1e-3);
+  const double lxy = std::max(std::hypot(f.length_x, f.length_y), 1e-3);
+  return winner({{"surge", std::abs(f.t.x())},
+                 {"sway", std::abs(f.t.y())},
+                 {"heave", std::abs(f.t.z())},
+                 {"roll", std::abs(f.theta.x()) * ly},
+                 {"pitch", std::abs(f.theta.y()) * lx},
+                 {"yaw", std::abs(f.theta.z()) * lxy}});
+}
+
+// Real shape: the complex one turned so that its largest entry is real (lightly damped modes
+// are nearly real after that).
+std::vector<Eigen::Vector3d> translations(const Eigen::VectorXcd& y, const std::vector<int>& ports) {
+  std::vector<Eigen::Vector3d> u;
+  for (int p : ports) u.emplace_back(y.segment<3>(6 * p).real());
+  return u;
+}
+
+}  // namespace
+
+ModeName name_mode(const Descriptor& d, const Mode& mode, const std::vector<std::string>& chassis) {
+  ModeName out;
+  if (mode.rigid) {
+    out.name = "rigid";
+    out.clarity = 1.0;
+    out.rigid_share = 1.0;
+    out.evidence = "zero eigenvalue";
+    return out;
+  }
+  const Eigen::VectorXcd y = port_shape(d, mode);
+  std::vector<int> frame;
+  std::map<std::string, std::vector<int>> others;
+  for (int p = 0; p < static_cast<int>(d.ports.size()); ++p) {
+    if (!d.ports[p].connected) continue;
+    if (std::find(chassis.begin(), chassis.end(), d.ports[p].component) != chassis.end()) {
+      frame.push_back(p);
+    } else {
+      others[d.ports[p].component].push_back(p);
+    }
+  }
+  if (frame.empty()) throw std::runtime_error("modes: no connected port on the chassis components");
+  std::vector<Eigen::Vector3d> r;
+  for (int p : frame) r.push_back(d.ports[p].position);
+  const std::vector<Eigen::Vector3d> u = translations(y, frame);
+  const RigidFit fit = rigid_fit(r, u);
+  out.rigid_share = fit.share;
+  double frame_rms = 0.0;
+  for (const auto& v : u) frame_rms += v.squaredNorm() / u.size();
+  frame_rms = std::sqrt(frame_rms);
+
+  // Local mode: another component moves far more than the chassis.
+  std::string local;
+  double local_max = 0.0;
+  for (const auto& [name, ports] : others) {
+    for (int p : ports) {
+      const double v = y.segment<3>(6 * p).real().norm();
+      if (v > local_max) local_max = v, local = name;
+    }
+  }
+  std::ostringstream ev;
+  ev.precision(3);
+  if (local_max > 3.0 * frame_rms) {
+    std::vector<Eigen::Vector3d> rl;
+    for (int p : others[local]) rl.push_back(d.ports[p].position);
+    const RigidFit lf = rigid_fit(rl, translations(y, others[local]));
+    const auto [kind, clarity] = rigid_kind(lf);
+    out.name = local + "_" + kind;
+    out.clarity = clarity * (1.0 - frame_rms / local_max);
+    ev << local << " moves " << local_max / std::max(frame_rms, 1e-300) << " times the chassis RMS; its motion is "
+       << kind << " (" << clarity << " of its rigid-body measures)";
+    out.evidence = ev.str();
+    return out;
+  }
+
+  if (fit.share >= 0.6) {
+    const auto [kind, clarity] = rigid_kind(fit);
+    out.name = kind;
+    out.clarity = clarity * fit.share;
+    ev << "chassis motion " << fit.share << " rigid; " << kind << " is " << clarity
+       << " of the rigid-body measures (sum of squares)";
+    out.evidence = ev.str();
+    return out;
+  }
+
+  // Elastic: the deflection left after the rigid-body part, split into the parts symmetric and
+  // antisymmetric about the vehicle's centre plane y = 0 (mirror point: nearest chassis port at
+  // (x, -y, z)).
+  std::vector<Eigen::Vector3d> e(u.size());
+  for (std::size_t i = 0; i < u.size(); ++i) {
+    e[i] = u[i] - (fit.t + fit.theta.cross(r[i] - fit.centre));
+  }
+  double sym = 0.0, anti = 0.0, lateral = 0.0, vertical = 0.0, longitudinal = 0.0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const Eigen::Vector3d mirror(r[i].x(), -r[i].y(), r[i].z());
+    std::size_t j = 0;
+    double best = 1e300;
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      const double dist = (r[k] - mirror).norm();
+      if (dist < best) best = dist, j = k;
+    }
+    sym += std::pow(e[i].z() + e[j].z(), 2);
+    anti += std::pow(e[i].z() - e[j].z(), 2);
+    vertical += e[i].z() * e[i].z();
+    lateral += e[i].y() * e[i].y();
+    longitudinal += e[i].x() * e[i].x();
+  }
+  if (lateral > vertical && lateral > longitudinal) {
+    out.name = "lateral_bending";
+    out.clarity = lateral / (lateral + vertical + longitudinal);
+    ev << "elastic chassis motion mostly lateral (" << out.clarity << " of it)";
+  } else if (longitudinal > vertical) {
+    out.name = "longitudinal";
+    out.clarity = longitudinal / (lateral + vertical + longitudinal);
+    ev << "elastic chassis motion mostly along x (" << out.clarity << " of it)";
+  } else {
+    const bool symmetric = sym >= anti;
+    out.name = symmetric ? "bending" : "torsion";
+    out.clarity = std::max(sym, anti) / (sym + anti);
+    ev << "chassis motion " << fit.share << " rigid; vertical elastic deflection "
+       << (symmetric ? "symmetric" : "antisymmetric") << " left/right (" << out.clarity << " of it)";
+  }
+  out.evidence = ev.str();
+  return out;
+}
+
+}  // namespace mowersim::coupling
