@@ -113,9 +113,16 @@ void Tire::outputs(double, const Eigen::VectorXd& x, const Eigen::VectorXd&,
 Eigen::SparseMatrix<double> Tire::jacobian(double, const Eigen::VectorXd& x,
                                            const Eigen::VectorXd&) const {
   // Rows [x'; y], columns [x; u]. In contact dF/dz = -k, dF/dvz = -c; lifted off both are 0
-  // (kept as explicit zeros: the pattern does not change).
+  // (kept as explicit zeros: the pattern does not change). On the kink itself (z = 0, or a
+  // spring-damper force of exactly 0) F is not differentiable; the derivative is the one-sided
+  // one towards compression, the contact branch, whenever the spring-damper force is not
+  // tensile (z <= 0 and -k z - c z' >= 0). A tire resting on the undeformed tire (the reference
+  // pose) is so seen to carry load: the master's static Newton step from there is the contact
+  // step, not a step without stiffness. Off the kink the branches are those of F itself; the
+  // exact co-simulation step never reads the Jacobian on the kink (its event indicator is 0
+  // there and CVODE takes the step).
   const int nx = kNumStates;
-  const bool contact = contact_force(x) > 0.0;
+  const bool contact = x[kZ] <= 0.0 && -radial_stiffness_ * x[kZ] - damping_ * x[kVz] >= 0.0;
   const double dfdz = contact ? -radial_stiffness_ : 0.0;
   const double dfdv = contact ? -damping_ : 0.0;
   const int ny = hub_.output_offset + core::kPortOutputs + 1;

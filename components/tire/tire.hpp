@@ -11,6 +11,9 @@
 // tire spring (the wheel-hop mode), as in the paper's "10 % of the critical wheel damping"
 // (Pacejka 2005): it is the only mass the tire itself knows, so the damping constant is a
 // property of the tire and wheel, not of the vehicle the tire ends up carrying.
+// On the kink (z = 0, or -k z - c z' = 0) the Jacobian is the one-sided derivative towards
+// compression (the contact branch) while the spring-damper force is not tensile, so that a tire
+// on the undeformed tire carries load in a Newton step (docs/coupling.md, static equilibrium).
 #pragma once
 
 #include <array>
