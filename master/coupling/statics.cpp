@@ -1,84 +1,304 @@
 #include "master/coupling/statics.hpp"
 
-#include <Eigen/Dense>
+#include <Eigen/SparseLU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace mowersim::coupling {
+
+namespace {
+
+using Triplets = std::vector<Eigen::Triplet<double>>;
+
+// r(z) = [f(x, G^T lambda); G Y(x)] at z = [x; lambda]; sets the assembly's point to x.
+Eigen::VectorXd residual(Assembly& a, double t, const Eigen::VectorXd& z) {
+  const int n = a.num_states(), m = a.num_multipliers();
+  Eigen::VectorXd r(n + m);
+  r.head(n) = a.derivatives(t, z.head(n), z.tail(m));
+  if (m > 0) r.tail(m) = a.g() * a.port_motions();
+  return r;
+}
+
+// J = [A W; Dp 0] at the point last set, without its stored zeros.
+SparseMatrix jacobian(Assembly& a) {
+  const int n = a.num_states(), m = a.num_multipliers();
+  const AssemblyBlocks b = a.blocks();
+  Triplets t;
+  t.reserve(static_cast<std::size_t>(b.a.nonZeros() + b.w.nonZeros() + b.dp.nonZeros()));
+  auto put = [&t](const SparseMatrix& s, int r0, int c0) {
+    for (int c = 0; c < s.outerSize(); ++c) {
+      for (SparseMatrix::InnerIterator it(s, c); it; ++it) {
+        if (it.value() != 0.0) t.emplace_back(r0 + it.row(), c0 + c, it.value());
+      }
+    }
+  };
+  put(b.a, 0, 0);
+  if (m > 0) {
+    put(b.w, 0, n);
+    put(b.dp, n, 0);
+  }
+  SparseMatrix j(n + m, n + m);
+  j.setFromTriplets(t.begin(), t.end());
+  return j;
+}
+
+// Row and column scalings Dr, Dc such that Dr J Dc has largest entries ~1 in every non-empty
+// row and column: Ruiz's iteration (D. Ruiz, "A scaling algorithm to equilibrate both rows and
+// columns norms in matrices", RAL-TR-2001-034), each pass dividing rows and columns by the
+// square roots of their largest entries.
+struct Scaling {
+  Eigen::VectorXd rows, cols;
+};
+
+Scaling equilibrate(const SparseMatrix& j, int passes) {
+  const Eigen::Index n = j.rows();
+  Scaling s{Eigen::VectorXd::Ones(n), Eigen::VectorXd::Ones(n)};
+  Eigen::VectorXd rmax(n), cmax(n);
+  for (int pass = 0; pass < passes; ++pass) {
+    rmax.setZero();
+    cmax.setZero();
+    for (int c = 0; c < j.outerSize(); ++c) {
+      for (SparseMatrix::InnerIterator it(j, c); it; ++it) {
+        const double v = std::abs(s.rows[it.row()] * it.value() * s.cols[c]);
+        rmax[it.row()] = std::max(rmax[it.row()], v);
+        cmax[c] = std::max(cmax[c], v);
+      }
+    }
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (rmax[i] > 0.0) s.rows[i] /= std::sqrt(rmax[i]);
+      if (cmax[i] > 0.0) s.cols[i] /= std::sqrt(cmax[i]);
+    }
+  }
+  return s;
+}
+
+// Minimum-norm solutions of Js d = b (Js square, possibly singular) by iterated Tikhonov
+// regularization: (Js^T Js + delta^2 I) d_k+1 = Js^T b + delta^2 d_k from d_0 = 0, each solve
+// one pair of triangular solves with the sparse LU of the augmented matrix
+//   K = [delta I, Js; Js^T, -delta I]:   K [s; d_k+1] = [b; -delta d_k]
+// (eliminating s = (b - Js d_k+1) / delta gives the equation above). K is non-singular for any
+// Js (its eigenvalues are +-sqrt(delta^2 + sigma^2)) and its condition number is
+// ~ sigma_max / delta, not squared as the normal equations'. Each refinement multiplies the
+// error along a right singular vector of Js by delta^2 / (sigma^2 + delta^2): null directions
+// keep d_0's zero, directions with sigma >> delta converge in a few refinements.
+class RegularizedSolver {
+ public:
+  RegularizedSolver(const SparseMatrix& js, double delta) : n_(js.rows()), delta_(delta) {
+    Triplets t;
+    t.reserve(static_cast<std::size_t>(2 * js.nonZeros() + 2 * n_));
+    for (int c = 0; c < js.outerSize(); ++c) {
+      for (SparseMatrix::InnerIterator it(js, c); it; ++it) {
+        t.emplace_back(it.row(), n_ + c, it.value());  // Js
+        t.emplace_back(n_ + c, it.row(), it.value());  // Js^T
+      }
+    }
+    for (Eigen::Index i = 0; i < n_; ++i) {
+      t.emplace_back(i, i, delta);
+      t.emplace_back(n_ + i, n_ + i, -delta);
+    }
+    SparseMatrix k(2 * n_, 2 * n_);
+    k.setFromTriplets(t.begin(), t.end());
+    lu_.analyzePattern(k);
+    lu_.factorize(k);
+    if (lu_.info() != Eigen::Success) {
+      throw std::runtime_error("static equilibrium: the sparse LU of the regularized Newton " +
+                               std::string("matrix failed (") + lu_.lastErrorMessage() + ")");
+    }
+  }
+
+  // d with Js d = b in the least-squares sense, of minimum norm; `count` += solves done.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b, int max_refinements, int& count) {
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(n_), rhs(2 * n_);
+    rhs.head(n_) = b;
+    double previous = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < max_refinements; ++k) {
+      rhs.tail(n_) = -delta_ * d;
+      const Eigen::VectorXd next = lu_.solve(rhs).tail(n_);
+      const double change = (next - d).cwiseAbs().maxCoeff();
+      d = next;
+      ++count;
+      // Done at a few eps of the solution, or when the change no longer halves: the rounding
+      // floor of the solves (~1e-12 of d at condition 1e8 on beam_on_tires), or directions
+      // with sigma below ~delta (error factor delta^2 / (sigma^2 + delta^2) > 1/2), which are
+      // then left as floating.
+      if (change <= 1e-14 * d.cwiseAbs().maxCoeff() || change > 0.5 * previous) break;
+      previous = change;
+    }
+    return d;
+  }
+
+  // (Js^T Js + delta^2 I)^-1 c, normalized: one step of inverse iteration towards the null
+  // space of Js.
+  Eigen::VectorXd inverse_iteration(const Eigen::VectorXd& c) {
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * n_);
+    rhs.tail(n_) = c;  // [delta s + Js d = 0; Js^T s - delta d = c] => d ~ (Js^T Js + delta^2)^-1 c
+    Eigen::VectorXd d = lu_.solve(rhs).tail(n_);
+    const double norm = d.norm();
+    return norm > 0.0 ? Eigen::VectorXd(d / norm) : d;
+  }
+
+ private:
+  Eigen::Index n_;
+  double delta_;
+  Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu_;
+};
+
+// The convergence test: per row, T = Dr (|J| |z| + |r - J z|) (the terms that cancel in the
+// row, scaled), ratio |Dr r| / (T + floor max T). Returns the worst ratio and its row.
+struct RowTest {
+  double worst = 0.0;
+  int row = 0;
+};
+
+RowTest test_rows(const SparseMatrix& j, const Scaling& s, const Eigen::VectorXd& z,
+                  const Eigen::VectorXd& r, double floor_fraction) {
+  const SparseMatrix ja = j.cwiseAbs();
+  const Eigen::VectorXd terms = s.rows.cwiseProduct(ja * z.cwiseAbs() + (r - j * z).cwiseAbs());
+  const double floor = floor_fraction * terms.maxCoeff();
+  RowTest t;
+  for (Eigen::Index i = 0; i < r.size(); ++i) {
+    const double scaled = std::abs(s.rows[i] * r[i]);
+    if (scaled == 0.0) continue;
+    const double denominator = terms[i] + floor;
+    const double ratio =
+        denominator > 0.0 ? scaled / denominator : std::numeric_limits<double>::infinity();
+    if (ratio > t.worst) t.worst = ratio, t.row = static_cast<int>(i);
+  }
+  return t;
+}
+
+// "body.q.cog.uz" -> "body.cog.uz" (structures' position states name component, point, axis);
+// other states (the tire's "t.z") as they are.
+std::string direction_name(const std::string& state) {
+  const auto p = state.find(".q.");
+  return p == std::string::npos ? state : state.substr(0, p) + state.substr(p + 2);
+}
+
+std::string row_name(const Assembly& a, int row) {
+  const int n = a.num_states();
+  return row < n ? "der(" + a.state_names()[row] + ")"
+                 : "joint row " + a.multiplier_names()[row - n];
+}
+
+// The position state q whose row is q' = v for the velocity state v (the single entry 1 of a
+// kinematic row), or -1.
+int position_of(const SparseMatrix& j_rows, int velocity, int n) {
+  for (SparseMatrix::InnerIterator it(j_rows, velocity); it; ++it) {  // column `velocity` of J
+    if (it.row() < n && it.value() == 1.0) return static_cast<int>(it.row());
+  }
+  return -1;
+}
+
+// The error for a residual that the Newton steps no longer reduce: the loaded direction, named
+// from the null vector of J that the unbalanced rows excite (inverse iteration seeded with the
+// residual's rows mapped to their position states).
+[[noreturn]] void throw_not_carried(Assembly& a, const SparseMatrix& j, const Scaling& s,
+                                    RegularizedSolver& solver, const Eigen::VectorXd& r,
+                                    const RowTest& worst, int iterations) {
+  const int n = a.num_states();
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << "static equilibrium: ";
+  if (worst.row >= n) {
+    msg << row_name(a, worst.row) << " cannot be closed (residual " << r[worst.row]
+        << " m or rad after " << iterations
+        << " Newton iterations): the joints are singular along it (rows that contradict each "
+           "other, or a joint on a direction that nothing can move); remove or change the joint";
+    throw std::runtime_error(msg.str());
+  }
+  // Seed: the unbalanced acceleration rows, moved to the columns of their position states.
+  Eigen::VectorXd seed = Eigen::VectorXd::Zero(j.cols());
+  const Eigen::VectorXd scaled = s.rows.cwiseProduct(r);
+  for (int i = 0; i < n; ++i) {
+    if (scaled[i] == 0.0) continue;
+    const int q = position_of(j, i, n);
+    seed[q >= 0 ? q : i] += scaled[i];
+  }
+  Eigen::VectorXd v = seed;
+  for (int k = 0; k < 3; ++k) v = solver.inverse_iteration(v);
+  // In physical units (m, rad), the largest position entries name the direction.
+  const Eigen::VectorXd motion = s.cols.head(n).cwiseProduct(v.head(n)).cwiseAbs();
+  std::vector<int> order(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
+  std::sort(order.begin(), order.end(), [&](int p, int q) { return motion[p] > motion[q]; });
+  std::vector<std::string> names;
+  for (int i : order) {
+    if (names.size() == 3 || !(motion[i] >= 0.3 * motion[order[0]]) || motion[i] == 0.0) break;
+    names.push_back(direction_name(a.state_names()[static_cast<std::size_t>(i)]));
+  }
+  if (names.empty()) names.push_back(a.state_names()[static_cast<std::size_t>(worst.row)]);
+  std::string along;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    along += (k == 0 ? "" : k + 1 == names.size() ? " and " : ", ") + names[k];
+  }
+  msg << "the load on " << along << " is not carried: the system has no stiffness along "
+      << (names.size() == 1 ? "it" : "that direction") << " (row " << row_name(a, worst.row)
+      << " keeps a residual of " << r[worst.row] << " after " << iterations
+      << " Newton iterations); add a joint or a support there (a joint or bushing to the ground "
+         "or to a supported component, or a tire under it); a component clear of its support "
+         "(a tire above the ground) has no stiffness either: start from the reference pose";
+  throw std::runtime_error(msg.str());
+}
+
+}  // namespace
 
 StaticEquilibrium solve_static_equilibrium(Assembly& assembly, const Eigen::VectorXd& x_guess,
                                            double t, StaticOptions options) {
   const int n = assembly.num_states(), m = assembly.num_multipliers();
-  StaticEquilibrium r;
-  r.x = x_guess;
-  r.lambda = Eigen::VectorXd::Zero(m);
-  double last_step = 0.0;
-  Eigen::VectorXd initial;  // |residual| at the guess, per row
-  for (int it = 0; it < options.max_iterations; ++it) {
-    Eigen::VectorXd res(n + m);
-    res.head(n) = assembly.derivatives(t, r.x, r.lambda);
-    if (m > 0) res.tail(m) = assembly.g() * assembly.port_motions();
-    if (it == 0) initial = res.cwiseAbs();
-    const AssemblyBlocks b = assembly.blocks();
-    Eigen::MatrixXd j = Eigen::MatrixXd::Zero(n + m, n + m);
-    j.topLeftCorner(n, n) = Eigen::MatrixXd(b.a);
-    if (m > 0) {
-      j.topRightCorner(n, m) = Eigen::MatrixXd(b.w);
-      j.bottomLeftCorner(m, n) = Eigen::MatrixXd(b.dp);
-    }
-    // Equilibrate rows and columns first (Ruiz, a few passes): the acceleration rows of light
-    // beam nodes carry K / m ~ 1e12 next to the unit rows q' = v and the constraint rows, and
-    // the rank decision of the complete orthogonal decomposition is relative to the largest
-    // pivot: unscaled, it dropped the tire directions and returned a step that was no Newton step.
-    Eigen::VectorXd dr = Eigen::VectorXd::Ones(n + m), dc = Eigen::VectorXd::Ones(n + m);
-    for (int pass = 0; pass < 4; ++pass) {
-      const Eigen::MatrixXd scaled = dr.asDiagonal() * j * dc.asDiagonal();
-      for (int i = 0; i < n + m; ++i) {
-        const double rmax = scaled.row(i).cwiseAbs().maxCoeff(), cmax = scaled.col(i).cwiseAbs().maxCoeff();
-        if (rmax > 0.0) dr[i] /= std::sqrt(rmax);
-        if (cmax > 0.0) dc[i] /= std::sqrt(cmax);
+  if (x_guess.size() != n) {
+    throw std::runtime_error("static equilibrium: the guess has " + std::to_string(x_guess.size()) +
+                             " states, the assembly " + std::to_string(n));
+  }
+  Eigen::VectorXd z(n + m);
+  z << x_guess, Eigen::VectorXd::Zero(m);
+  StaticEquilibrium result;
+  Eigen::VectorXd r = residual(assembly, t, z);
+  SparseMatrix j;
+  Scaling scaling;
+  std::unique_ptr<RegularizedSolver> solver;
+  double previous = std::numeric_limits<double>::infinity();
+  int stalls = 0;
+  for (int it = 0;; ++it) {
+    if (solver) {
+      // Tested with the last Jacobian: a linear system stops after one step and one residual.
+      const RowTest test = test_rows(j, scaling, z, r, options.floor_fraction);
+      if (test.worst <= options.residual_tolerance) {
+        result.x = z.head(n);
+        result.lambda = z.tail(m);
+        result.iterations = it;
+        result.residual = r.cwiseAbs().maxCoeff();
+        result.scaled_residual = test.worst;
+        return result;
       }
-    }
-    const Eigen::MatrixXd js = dr.asDiagonal() * j * dc.asDiagonal();
-    const Eigen::VectorXd step =
-        dc.asDiagonal() * js.completeOrthogonalDecomposition().solve(-(dr.asDiagonal() * res));
-    r.x += step.head(n);
-    r.lambda += step.tail(m);
-    r.iterations = it + 1;
-    last_step = step.head(n).cwiseAbs().maxCoeff();
-    if (last_step <= options.step_tolerance * std::max(1e-3, r.x.cwiseAbs().maxCoeff())) {
-      Eigen::VectorXd fin(n + m);
-      fin.head(n) = assembly.derivatives(t, r.x, r.lambda);
-      if (m > 0) fin.tail(m) = assembly.g() * assembly.port_motions();
-      r.residual = fin.cwiseAbs().maxCoeff();
-      // A small step is not enough: a rank-deficient solve can stall away from the solution.
-      // Each row's residual is compared with the size of the terms that cancel in it,
-      // |J| |[x; lambda]| + |residual at the guess| (rounding of K q with K / m ~ 1e12 is
-      // ~1e-7 m/s2 at a light beam node; a stall leaves a residual of the order of g).
-      Eigen::VectorXd z(n + m);
-      z << r.x, r.lambda;
-      const Eigen::VectorXd terms = j.cwiseAbs() * z.cwiseAbs() + initial;
-      double worst = 0.0;
-      int row = 0;
-      for (int i = 0; i < n + m; ++i) {
-        const double rel = std::abs(fin[i]) / (terms[i] + 1e-12);  // 1e-12: rows whose terms vanish
-        if (rel > worst) worst = rel, row = i;
-      }
-      if (worst > 1e-9) {
+      // A step that does not halve the worst row twice in a row: the residual left is what
+      // the Newton matrix cannot reach (its left null space), a load nothing carries.
+      stalls = test.worst > 0.5 * previous ? stalls + 1 : 0;
+      previous = test.worst;
+      if (stalls >= 2) throw_not_carried(assembly, j, scaling, *solver, r, test, it);
+      if (it == options.max_iterations) {
         std::ostringstream s;
-        s << "static equilibrium: Newton stalled after " << r.iterations << " iterations: row "
-          << (row < n ? "der(" + assembly.state_names()[row] + ")" : "constraint " + std::to_string(row - n))
-          << " keeps a residual of " << fin[row] << " (" << worst
-          << " of its terms); the assembly's Jacobian may be singular in a loaded direction";
+        s.precision(6);
+        s << "static equilibrium: Newton did not converge in " << options.max_iterations
+          << " iterations: row " << row_name(assembly, test.row) << " keeps a residual of "
+          << r[test.row] << " (" << test.worst << " of the terms that cancel in it, tolerance "
+          << options.residual_tolerance << "); a component may switch between pieces (a tire "
+          << "touching down and lifting off): start closer to the equilibrium";
         throw std::runtime_error(s.str());
       }
-      return r;
     }
+    j = jacobian(assembly);  // at z: residual() set the point
+    scaling = equilibrate(j, options.equilibration_passes);
+    const SparseMatrix js = scaling.rows.asDiagonal() * j * scaling.cols.asDiagonal();
+    solver = std::make_unique<RegularizedSolver>(js, options.regularization);
+    const Eigen::VectorXd ds =
+        solver->solve(-scaling.rows.cwiseProduct(r), options.max_refinements, result.refinements);
+    z += scaling.cols.cwiseProduct(ds);
+    r = residual(assembly, t, z);
   }
-  std::ostringstream s;
-  s << "static equilibrium: Newton did not converge in " << options.max_iterations
-    << " iterations (last state step " << last_step << ")";
-  throw std::runtime_error(s.str());
 }
 
 }  // namespace mowersim::coupling

@@ -5,9 +5,11 @@ add_executable(coupling_tests
   rigid_body_on_tires_test.cpp
   flexible_case_test.cpp
   plate_case_test.cpp
+  statics_test.cpp
 )
-target_link_libraries(coupling_tests PRIVATE mowersim_coupling mowersim_cb_plate GTest::gtest GTest::gtest_main)
-target_compile_definitions(coupling_tests PRIVATE MOWERSIM_FMU_DIR="${MOWERSIM_FMU_DIR}")
+target_link_libraries(coupling_tests PRIVATE mowersim_coupling mowersim_cb_plate mowersim_system GTest::gtest GTest::gtest_main)
+target_compile_definitions(coupling_tests PRIVATE MOWERSIM_FMU_DIR="${MOWERSIM_FMU_DIR}"
+  MOWERSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(n ${MOWERSIM_FMU_NAMES})
   add_dependencies(coupling_tests ${n}_fmu)
 endforeach()
