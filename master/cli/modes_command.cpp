@@ -67,7 +67,9 @@ ModalSolution solve_named_modes(const system::SystemSpec& spec, double fmax_hz,
   coupling::Assembly a(std::move(subsystems), spec.joints, spec.probes);
   r.load_s = since(t0);
   t0 = Clock::now();
-  const auto eq = coupling::solve_static_equilibrium(a, a.start_states());
+  coupling::StaticOptions so;
+  so.regularization = 1e-10;  // the vehicle's near-redundant joint rows need it (docs/vehicle.md)
+  const auto eq = coupling::solve_static_equilibrium(a, a.start_states(), 0.0, so);
   r.statics_s = since(t0);
   r.statics_iterations = eq.iterations;
   // Weight carried by the wheels: the vertical reactions of the joints on the tire hubs.
@@ -78,6 +80,13 @@ ModalSolution solve_named_modes(const system::SystemSpec& spec, double fmax_hz,
     const Eigen::VectorXd w = a.g().transpose() * eq.lambda;  // port wrenches from the joints
     for (std::size_t s = 0; s < a.subsystems().size(); ++s) {
       if (!starts_with(fmu_kind(spec.components[s]), "Tire")) continue;
+      // The wheel's own weight goes straight to the ground (Tire parameter wheel_mass, 6 kg
+      // unless the system sets it).
+      double wheel_mass = 6.0;
+      for (const auto& p : spec.components[s].parameters) {
+        if (p.name == "wheel_mass") wheel_mass = p.real;
+      }
+      r.total_weight_n += wheel_mass * 9.80665;
       for (std::size_t k = 0; k < a.subsystems()[s]->ports().size(); ++k) {
         r.total_weight_n -= w[6 * (a.port_offset(static_cast<int>(s)) + static_cast<int>(k)) + 2];
       }
@@ -324,7 +333,7 @@ int modes(const ModesOptions& o) {
   report << "mowersim modes " << o.ssd.string() << " --fmax " << o.fmax_hz << "\n";
   report << spec.components.size() << " components, " << s.descriptor.num_states << " states, "
          << s.descriptor.num_multipliers << " joint rows; static equilibrium in " << s.statics_iterations
-         << " Newton iterations; wheels carry " << fmt("%.2f", s.total_weight_n) << " N ("
+         << " Newton iterations; tires carry " << fmt("%.2f", s.total_weight_n) << " N ("
          << fmt("%.3f", s.total_weight_n / 9.80665) << " kg)\n\n";
   report << table(s);
   double worst = 0.0;

@@ -33,7 +33,7 @@ struct ModalSolution {
   coupling::Descriptor descriptor;
   std::vector<NamedMode> modes;
   std::vector<std::string> chassis;
-  double total_weight_n = 0.0;   // sum of the wheels' vertical reactions at the equilibrium
+  double total_weight_n = 0.0;   // weight the tires carry to the ground at the equilibrium, N
   double statics_s = 0.0, load_s = 0.0, linearize_s = 0.0, eigen_s = 0.0, naming_s = 0.0;
   int statics_iterations = 0;
 };

@@ -292,14 +292,22 @@ ModeName name_mode(const Descriptor& d, const Mode& mode, const std::vector<std:
   for (const auto& v : u) frame_rms += v.squaredNorm() / u.size();
   frame_rms = std::sqrt(frame_rms);
 
-  // Local mode: another component moves far more than the chassis.
-  std::string local;
+  // Local mode: another component moves far more than the chassis. Of the components that move
+  // nearly as much as the one that moves most (90 %), the one with the most connected ports
+  // gives the name (the front axle rather than the wheel on its hub).
+  std::map<std::string, double> motion;
   double local_max = 0.0;
   for (const auto& [name, ports] : others) {
     for (int p : ports) {
       const double v = y.segment<3>(6 * p).real().norm();
-      if (v > local_max) local_max = v, local = name;
+      motion[name] = std::max(motion[name], v);
+      local_max = std::max(local_max, v);
     }
+  }
+  std::string local;
+  std::size_t local_ports = 0;
+  for (const auto& [name, v] : motion) {
+    if (v >= 0.9 * local_max && others[name].size() > local_ports) local = name, local_ports = others[name].size();
   }
   std::ostringstream ev;
   ev.precision(3);

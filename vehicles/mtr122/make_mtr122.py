@@ -128,13 +128,17 @@ def main():
             ssv.append(real(f"{name}.{n}", v, "kg.m2"))
         ports = []
         if stations is not None:
-            # Two neighbouring nodes (one element apart) at each attachment: a bracket. Two
-            # stations far apart would make the rigid body a rigid link along the rail and
-            # stiffen its bending (the paper's "fixed joints made the longerons too stiff").
-            first = node(stations)
-            for i in (first, first + 1):
-                for side, y in (("left", RAIL_Y), ("right", -RAIL_Y)):
-                    ports.append((f"longeron_{side}.n{i}", (node_x(i), y, RAIL_Z), "spherical"))
+            # A bracket on each rail: a spherical joint at the station's node and a vertical
+            # connecting rod (60 mm, massless) one element further on, which sets the body's
+            # pitch. Spherical joints at two stations far apart would make the rigid body a
+            # rigid link along the rail and stiffen its bending (the paper's "fixed joints made
+            # the longerons too stiff"); two spherical joints one element apart would tie the
+            # rail's axial stretch over that element to the body (a near-redundant constraint).
+            i = node(stations)
+            for side, y in (("left", RAIL_Y), ("right", -RAIL_Y)):
+                ports.append((f"longeron_{side}.n{i}", (node_x(i), y, RAIL_Z), "spherical"))
+            for side, y in (("left", RAIL_Y), ("right", -RAIL_Y)):
+                ports.append((f"longeron_{side}.n{i + 1}", (node_x(i + 1), y, RAIL_Z - 0.06), "rod"))
         if name == "engine":
             for region, (bx, by) in BOLTS.items():
                 ports.append((f"plate.{region}", (bx, by, PLATE_Z), "fixed"))
