@@ -186,8 +186,8 @@ std::string row_name(const Assembly& a, int row) {
 
 // The position state q whose row is q' = v for the velocity state v (the single entry 1 of a
 // kinematic row), or -1.
-int position_of(const SparseMatrix& j_rows, int velocity, int n) {
-  for (SparseMatrix::InnerIterator it(j_rows, velocity); it; ++it) {  // column `velocity` of J
+int position_of(const SparseMatrix& j, int velocity, int n) {
+  for (SparseMatrix::InnerIterator it(j, velocity); it; ++it) {  // column `velocity` of J
     if (it.row() < n && it.value() == 1.0) return static_cast<int>(it.row());
   }
   return -1;
