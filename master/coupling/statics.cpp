@@ -122,7 +122,7 @@ class RegularizedSolver {
       d = next;
       ++count;
       // Done at a few eps of the solution, or when the change no longer halves: the rounding
-      // floor of the solves (~1e-12 of d at condition 1e8 on beam_on_tires), or directions
+      // floor of the solves (~1e-8 of d at condition 1e12 on the MTR 122), or directions
       // with sigma below ~delta (error factor delta^2 / (sigma^2 + delta^2) > 1/2), which are
       // then left as floating.
       if (change <= 1e-14 * d.cwiseAbs().maxCoeff() || change > 0.5 * previous) break;
@@ -207,7 +207,9 @@ int position_of(const SparseMatrix& j, int velocity, int n) {
     msg << row_name(a, worst.row) << " cannot be closed (residual " << r[worst.row]
         << " m or rad after " << iterations
         << " Newton iterations): the joints are singular along it (rows that contradict each "
-           "other, or a joint on a direction that nothing can move); remove or change the joint";
+           "other, or a joint on a direction that nothing can move), or the system is nearly "
+           "singular there (a direction softer than the regularization resolves); check the "
+           "joint";
     throw std::runtime_error(msg.str());
   }
   // Seed: the unbalanced acceleration rows, moved to the columns of their position states.

@@ -33,7 +33,7 @@ struct StaticOptions {
   int max_iterations = 30;            // Newton iterations (Jacobians)
   double residual_tolerance = 1e-10;  // per row, relative to the terms that cancel in it
   double floor_fraction = 1e-6;       // of the largest row's terms: rows with nothing to cancel
-  double regularization = 1e-8;       // delta, relative to the equilibrated matrix (entries <= 1)
+  double regularization = 1e-12;      // delta, relative to the equilibrated matrix (entries <= 1)
   int max_refinements = 60;           // iterated-Tikhonov solves per Newton step
   int equilibration_passes = 8;       // Ruiz passes
 };

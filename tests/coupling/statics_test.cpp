@@ -139,7 +139,7 @@ TEST_P(BeamOnTwoTires, MatchesTimoshenkoDeflectionPlusTireSag) {
   // The joint is closed to rounding (measured 1.4e-15 m).
   EXPECT_NEAR(eq.x[index_of(*a, "beam.q.n0.uz")], z_rear, 1e-11 * end_sag);
   // 48 Timoshenko elements with consistent gravity loads give the nodal deflections of the
-  // continuum beam (measured 9e-11 of the sag: rounding, K ~ 1e10 N/m per 25 mm element against
+  // continuum beam (measured below 1e-10 of the sag: rounding, K ~ 1e10 N/m per 25 mm element against
   // a 1.2e-5 m sag); the tolerance 1e-8 leaves room for that rounding only (a shear term
   // missing would be 2e-2, a wrong support 1).
   EXPECT_NEAR(sag, bending + shear, 1e-8 * (bending + shear));
@@ -169,7 +169,10 @@ TEST(Statics, BeamOnTwoTiresKeepsAnUnloadedSurgeOfTheGuess) {
   }
   const StaticEquilibrium eq = solve_static_equilibrium(*a, guess);
   for (const char* s : {"beam.q.n0.ux", "beam.q.n24.ux", "tire_front.x"}) {
-    EXPECT_NEAR(eq.x[index_of(*a, s)], 0.1, 1e-12) << s;  // m: rounding of the steps
+    // m: rounding of the solves along the null direction (condition sigma_max / delta = 1e12 of
+    // the regularized matrix), measured 1.5e-10 m; an unloaded direction moved by the step
+    // would move by the step's size, ~1e-3 m here.
+    EXPECT_NEAR(eq.x[index_of(*a, s)], 0.1, 1e-9) << s;
   }
 }
 
