@@ -139,8 +139,8 @@ TEST_P(BeamOnTwoTires, MatchesTimoshenkoDeflectionPlusTireSag) {
   // The joint is closed to rounding (measured 1.4e-15 m).
   EXPECT_NEAR(eq.x[index_of(*a, "beam.q.n0.uz")], z_rear, 1e-11 * end_sag);
   // 48 Timoshenko elements with consistent gravity loads give the nodal deflections of the
-  // continuum beam (measured below 1e-10 of the sag: rounding, K ~ 1e10 N/m per 25 mm element against
-  // a 1.2e-5 m sag); the tolerance 1e-8 leaves room for that rounding only (a shear term
+  // continuum beam (measured below 1e-10 of the sag: rounding, K ~ 1e10 N/m per 25 mm element
+  // against a 1.2e-5 m sag); the tolerance 1e-8 leaves room for that rounding only (a shear term
   // missing would be 2e-2, a wrong support 1).
   EXPECT_NEAR(sag, bending + shear, 1e-8 * (bending + shear));
   // The unloaded floating directions stay at the guess (0): surge and roll.
