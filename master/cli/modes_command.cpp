@@ -67,9 +67,7 @@ ModalSolution solve_named_modes(const system::SystemSpec& spec, double fmax_hz,
   coupling::Assembly a(std::move(subsystems), spec.joints, spec.probes);
   r.load_s = since(t0);
   t0 = Clock::now();
-  coupling::StaticOptions so;
-  so.regularization = 1e-10;  // the vehicle's near-redundant joint rows need it (docs/vehicle.md)
-  const auto eq = coupling::solve_static_equilibrium(a, a.start_states(), 0.0, so);
+  const auto eq = coupling::solve_static_equilibrium(a, a.start_states());
   r.statics_s = since(t0);
   r.statics_iterations = eq.iterations;
   // Weight carried by the wheels: the vertical reactions of the joints on the tire hubs.
@@ -594,6 +592,8 @@ int calibrate(const CalibrateOptions& o) {
         mu *= 10;
       }
     }
+    std::fprintf(stderr, "  iteration %d: rms log error %.3e (%d modal solutions)\n", iterations + 1,
+                 std::sqrt(cost / nt), evaluations);
     history << iterations + 1 << "," << cost;
     for (int j = 0; j < np; ++j) history << "," << std::exp(logp[j]);
     history << "\n";

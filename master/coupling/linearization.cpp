@@ -137,11 +137,35 @@ std::vector<Mode> compute_modes(const Descriptor& d, ModalOptions options) {
     proj = ax;
     lambda_of = Eigen::MatrixXd::Zero(0, n);
   }
-  const Eigen::MatrixXd ar = basis.transpose() * proj * basis;
+  Eigen::MatrixXd ar = basis.transpose() * proj * basis;
+  // Balance first (a diagonal similarity D^-1 A D in powers of 2, Parlett and Reinsch, as
+  // LAPACK's gebal): the rows of light beam nodes carry K / m ~ 1e12 next to unit rows, and
+  // unbalanced the eigenvalues of the low modes lost about 6 digits (3e-6 relative against the
+  // sparse solver, whose residuals were 1e-12).
+  Eigen::VectorXd dscale = Eigen::VectorXd::Ones(ar.rows());
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 0; i < ar.rows(); ++i) {
+      const double c = ar.col(i).cwiseAbs().sum() - std::abs(ar(i, i));
+      const double r = ar.row(i).cwiseAbs().sum() - std::abs(ar(i, i));
+      if (c == 0.0 || r == 0.0) continue;
+      double f = 1.0;
+      const double total = c + r;
+      double cc = c, rr = r;
+      while (cc < rr / 2) cc *= 2, rr /= 2, f *= 2;
+      while (cc >= rr * 2) cc /= 2, rr *= 2, f /= 2;
+      if ((cc + rr) < 0.95 * total) {
+        changed = true;
+        dscale[i] *= f;
+        ar.row(i) /= f;
+        ar.col(i) *= f;
+      }
+    }
+  }
   Eigen::EigenSolver<Eigen::MatrixXd> es(ar);
   if (es.info() != Eigen::Success) throw std::runtime_error("modes: eigen solver failed");
   const Eigen::VectorXcd ev = es.eigenvalues();
-  const Eigen::MatrixXcd vec = es.eigenvectors();
+  const Eigen::MatrixXcd vec = dscale.cast<std::complex<double>>().asDiagonal() * es.eigenvectors();
   const double radius = ev.size() ? ev.cwiseAbs().maxCoeff() : 0.0;
   const double zero = std::max(1e-6, options.zero_tolerance * radius);
   std::vector<Mode> out;

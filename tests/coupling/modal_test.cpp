@@ -39,12 +39,18 @@ TEST(SparseModes, EqualTheDenseSolverOnTheFlexibleExample) {
   const auto sparse = sparse_modes(d, o);
   const auto dense = compute_modes(d);
   std::vector<double> ds, ss;
-  for (const auto& m : dense) if (!m.rigid && m.natural_frequency_hz <= o.fmax_hz) ds.push_back(m.natural_frequency_hz);
+  // The dense solver's zero eigenvalues (6 mechanism modes, docs: flexible case) scatter up to
+  // ~0.01 Hz after balancing; the system's lowest physical mode is at 7.3 Hz.
+  constexpr double kDenseZeroHz = 0.5;
+  for (const auto& m : dense) {
+    if (!m.rigid && m.natural_frequency_hz > kDenseZeroHz && m.natural_frequency_hz <= o.fmax_hz) ds.push_back(m.natural_frequency_hz);
+  }
   for (const auto& m : sparse) {
     EXPECT_LT(m.residual, kResidualTolerance) << m.natural_frequency_hz << " Hz";
     if (!m.rigid) ss.push_back(m.natural_frequency_hz);
   }
   ASSERT_GE(ds.size(), 4u);
+
   ASSERT_EQ(ss.size(), ds.size());
   for (std::size_t i = 0; i < ds.size(); ++i) {
     EXPECT_NEAR(ss[i], ds[i], kFrequencyTolerance * ds[i]) << "mode " << i;

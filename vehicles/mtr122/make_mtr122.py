@@ -9,13 +9,14 @@ values (mtr122_calibrated.ssv, written by `mowersim calibrate`, docs/vehicle.md)
 Vehicle axes: x forward, y left, z up; origin on the ground below the rear end of the
 longerons, on the centre line (docs/plate.md uses the same frame).
 """
+import argparse
 import math
 import os
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 # --- Longerons (decision 15 settled: 40 x 60 x 3 mm, the plate's layout) -------------------
-ELEMENTS = 48
+ELEMENTS = 48          # the paper's count; --elements N writes the variant mtr122_eN.* (convergence)
 LENGTH = 1.58          # m: 48 elements of 32.9 mm (paper: "about 33 mm")
 RAIL_Y = 0.30          # m: axes at y = +-0.30 (docs/plate.md)
 RAIL_Z = 0.32          # m: axis height; the plate's mid-surface is at 0.352 (32 mm above)
@@ -25,6 +26,9 @@ DX = LENGTH / ELEMENTS
 AREA = WIDTH * HEIGHT - (WIDTH - 2 * WALL) * (HEIGHT - 2 * WALL)
 RAIL_MASS = RHO * AREA * LENGTH
 STRUCT_BETA = 1e-4     # s: stiffness-proportional damping of steel frames (zeta = beta w / 2)
+
+
+BRACKET = LENGTH / 48  # m: length of a body's bracket on a rail (one element of the 48)
 
 
 def node(x):
@@ -96,6 +100,14 @@ def comment(text):
 
 
 def main():
+    global ELEMENTS, DX
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--elements", type=int, default=48, help="elements per longeron")
+    args = parser.parse_args()
+    ELEMENTS = args.elements
+    DX = LENGTH / ELEMENTS
+    stem = "mtr122" if ELEMENTS == 48 else f"mtr122_e{ELEMENTS}"
+    beam_fmu = "TimoshenkoBeam" if ELEMENTS == 48 else f"TimoshenkoBeam{ELEMENTS}"
     ssv, joints = [], []
     # Longerons.
     for side, y in (("left", RAIL_Y), ("right", -RAIL_Y)):
@@ -135,10 +147,11 @@ def main():
             # the longerons too stiff"); two spherical joints one element apart would tie the
             # rail's axial stretch over that element to the body (a near-redundant constraint).
             i = node(stations)
+            j = node(node_x(i) + BRACKET)
             for side, y in (("left", RAIL_Y), ("right", -RAIL_Y)):
                 ports.append((f"longeron_{side}.n{i}", (node_x(i), y, RAIL_Z), "spherical"))
             for side, y in (("left", RAIL_Y), ("right", -RAIL_Y)):
-                ports.append((f"longeron_{side}.n{i + 1}", (node_x(i + 1), y, RAIL_Z - 0.06), "rod"))
+                ports.append((f"longeron_{side}.n{j}", (node_x(j), y, RAIL_Z - 0.06), "rod"))
         if name == "engine":
             for region, (bx, by) in BOLTS.items():
                 ports.append((f"plate.{region}", (bx, by, PLATE_Z), "fixed"))
@@ -202,10 +215,10 @@ def main():
     version="1.0" name="mtr122">
   <ssv:Parameters>
 """
-    with open(os.path.join(HERE, "mtr122.ssv"), "w") as f:
+    with open(os.path.join(HERE, stem + ".ssv"), "w") as f:
         f.write(header + "\n".join(ssv) + "\n  </ssv:Parameters>\n</ssv:ParameterSet>\n")
 
-    comps = [("longeron_left", "TimoshenkoBeam"), ("longeron_right", "TimoshenkoBeam"),
+    comps = [("longeron_left", beam_fmu), ("longeron_right", beam_fmu),
              ("plate", "CraigBamptonPlate")]
     comps += [(b[0], "RigidBody") for b in BODIES]
     comps += [(t, "Tire") for t in ("tire_fl", "tire_fr", "tire_rl", "tire_rr")]
@@ -233,7 +246,7 @@ def main():
     version="1.0" name="mtr122" generationTool="mowersim make_mtr122.py">
   <ssd:System name="mtr122">
     <ssd:ParameterBindings>
-      <ssd:ParameterBinding source="mtr122.ssv"/>
+      <ssd:ParameterBinding source="{stem}.ssv"/>
       <ssd:ParameterBinding source="mtr122_calibrated.ssv"/>
     </ssd:ParameterBindings>
     <ssd:Elements>
@@ -253,9 +266,9 @@ def main():
   <ssd:DefaultExperiment startTime="0" stopTime="1"/>
 </ssd:SystemStructureDescription>
 """
-    with open(os.path.join(HERE, "mtr122.ssd"), "w") as f:
+    with open(os.path.join(HERE, stem + ".ssd"), "w") as f:
         f.write(ssd)
-    print(f"mtr122.ssd: {len(comps)} components, {len(joints)} joints; total mass {total:.3f} kg")
+    print(f"{stem}.ssd: {len(comps)} components, {len(joints)} joints; total mass {total:.3f} kg")
 
 
 if __name__ == "__main__":
