@@ -55,6 +55,15 @@ class FmuSubsystem : public Subsystem {
   void cs_save_state() override;
   void cs_restore_state() override;
 
+  // The FMU's model description, and Real variables (any causality: outputs, port quantities,
+  // parameters) read by value reference from the model-exchange instance at the point last set
+  // (set_time, set_states, set_port_wrench). For listings and extra output columns; throws
+  // import::FmiError.
+  const import::ModelDescription& description() const { return fmu_->description(); }
+  std::vector<double> get_reals(const std::vector<fmi2ValueReference>& vrs) const {
+    return me_->get_reals(vrs);
+  }
+
  private:
   void configure(import::FmuInstance& f);
   std::string name_;
