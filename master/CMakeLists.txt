@@ -8,7 +8,7 @@ add_library(mowersim_analysis STATIC analysis/free_decay.cpp io/atomic_file.cpp)
 target_link_libraries(mowersim_analysis PUBLIC Eigen3::Eigen)
 target_include_directories(mowersim_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 
-add_executable(mowersim cli/main.cpp cli/demo.cpp cli/commands.cpp)
+add_executable(mowersim cli/main.cpp cli/command_line.cpp cli/checks.cpp cli/demo.cpp cli/commands.cpp cli/info.cpp)
 target_link_libraries(mowersim PRIVATE mowersim_import mowersim_analysis mowersim_system mowersim_coupling CLI11::CLI11)
 # The CLI finds the FMUs next to itself (build/bin/../fmus); it needs them built.
 foreach(n ${MOWERSIM_FMU_NAMES})

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include "master/cli/checks.hpp"
 #include "master/coupling/assembly.hpp"
 #include "master/coupling/cosimulation.hpp"
 #include "master/coupling/fmu_subsystem.hpp"
@@ -63,48 +64,105 @@ struct Trace {
   std::vector<std::vector<double>> rows;  // time first
   double max_violation = 0.0;             // m
   double wall_s = 0.0;
-  std::string solver_stats;               // what the integrator did, one line
+  std::string solver_stats;                  // what the integrator did, one line
   std::vector<coupling::StateEvent> events;  // located state events (strong coupling)
 };
 
+// An extra CSV column (--var): one Real variable of a component's FMU, read from its
+// model-exchange instance at the point of the sample. The header carries the unit.
+struct Column {
+  std::string header;
+  std::string component;
+  fmi2ValueReference vr = 0;
+};
+
+// Resolves "<component>.<variable>" to a column; the variable may be a state, an output, a port
+// quantity (<port>.z, <port>.fz) or any other Real variable. Throws std::runtime_error naming
+// the option and what exists.
+Column resolve_variable(const Assembly& a, const std::string& v) {
+  const auto dot = v.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == v.size()) {
+    throw std::runtime_error(
+        "--var " + v + ": give <component>.<variable>, e.g. " +
+        (a.state_names().empty() ? std::string("body.z") : a.state_names().front()));
+  }
+  const std::string component = v.substr(0, dot), variable = v.substr(dot + 1);
+  const coupling::FmuSubsystem* sub = nullptr;
+  std::string names;
+  for (const auto& s : a.subsystems()) {
+    names += (names.empty() ? "" : ", ") + s->name();
+    if (s->name() == component) sub = dynamic_cast<const coupling::FmuSubsystem*>(s.get());
+  }
+  if (!sub)
+    throw std::runtime_error("--var " + v + ": no component '" + component +
+                             "' (components: " + names + ")");
+  const import::ModelDescription& md = sub->description();
+  const auto it = md.by_name.find(variable);
+  if (it == md.by_name.end() || md.variables[it->second].type != import::VariableType::real) {
+    std::string hint;
+    if (!sub->state_names().empty())
+      hint += "states such as " + component + "." + sub->state_names().front();
+    if (!sub->ports().empty()) {
+      hint += std::string(hint.empty() ? "" : ", ") + "port quantities such as " + component + "." +
+              sub->ports().front().name + ".z";
+    }
+    for (const auto& sv : md.variables) {
+      if (sv.causality == "output" && sv.name.find('.') == std::string::npos) {
+        hint += ", outputs such as " + component + "." + sv.name;
+        break;
+      }
+    }
+    throw std::runtime_error(
+        "--var " + v + ": no such state, output or port quantity (a Real variable) in component '" +
+        component + "' (" + hint + "; mowersim info <system.ssd> lists them all)");
+  }
+  const import::ScalarVariable& sv = md.variables[it->second];
+  const bool unitless = sv.unit.empty() || sv.unit == "1";
+  return Column{v + (unitless ? "" : "_" + sv.unit), component, sv.value_reference};
+}
+
+std::vector<Column> resolve_variables(const Assembly& a,
+                                      const std::vector<std::string>& variables) {
+  std::vector<Column> columns;
+  for (const auto& v : variables) columns.push_back(resolve_variable(a, v));
+  return columns;
+}
+
 std::vector<double> sample(Assembly& a, double t, const Eigen::VectorXd& x,
-                           const Eigen::VectorXd& lambda, const std::vector<int>& state_columns) {
+                           const Eigen::VectorXd& lambda, const std::vector<Column>& columns) {
   a.derivatives(t, x, lambda);
   const Eigen::VectorXd probes = a.probe_rows() * a.port_motions();
   std::vector<double> row{t};
   for (int i = 0; i < probes.size(); ++i) row.push_back(probes[i]);
-  for (int s : state_columns) row.push_back(x[s]);
+  for (const Column& c : columns) {
+    const auto& sub = static_cast<const coupling::FmuSubsystem&>(a.subsystem(c.component));
+    row.push_back(sub.get_reals({c.vr}).front());
+  }
   return row;
 }
 
-Trace run(Assembly& a, const SimulateOptions& o, const Eigen::VectorXd& x0) {
-  std::vector<int> state_columns;
-  for (const std::string& v : o.variables) {
-    const auto& names = a.state_names();
-    const auto it = std::find(names.begin(), names.end(), v);
-    if (it == names.end()) {
-      throw std::runtime_error("--var " + v + ": no such state in the assembly (e.g. " +
-                               (names.empty() ? std::string("none") : names.front()) + ")");
-    }
-    state_columns.push_back(static_cast<int>(it - names.begin()));
-  }
+// The transient of o.coupling from x0 (time 0) to o.stop_time, sampled every o.step (checked
+// to be a whole number of steps by check_stop_time).
+Trace run(Assembly& a, const SimulateOptions& o, const Eigen::VectorXd& x0,
+          const std::vector<Column>& columns) {
   Trace tr;
   tr.columns.push_back("time_s");
   for (const auto& p : a.probe_names()) tr.columns.push_back(p + "_m");
-  for (const auto& v : o.variables) tr.columns.push_back(v);
+  for (const auto& c : columns) tr.columns.push_back(c.header);
   const auto start = std::chrono::steady_clock::now();
   const long steps = std::lround(o.stop_time / o.step);
   Progress progress(o.stop_time);
   if (o.coupling == Coupling::strong) {
     coupling::StrongCoupling sc(a, {.relative_tolerance = o.rtol, .absolute_tolerance = o.atol});
     sc.initialize(0.0, x0);
-    tr.rows.push_back(sample(a, 0.0, sc.states(), sc.multipliers().head(a.num_multipliers()), state_columns));
+    tr.rows.push_back(
+        sample(a, 0.0, sc.states(), sc.multipliers().head(a.num_multipliers()), columns));
     for (long k = 1; k <= steps; ++k) {
       const double t = k * o.step;
       sc.advance_to(t);
       const Eigen::VectorXd x = sc.states();
       tr.max_violation = std::max(tr.max_violation, a.constraint_violation(t, x));
-      tr.rows.push_back(sample(a, t, x, sc.multipliers().head(a.num_multipliers()), state_columns));
+      tr.rows.push_back(sample(a, t, x, sc.multipliers().head(a.num_multipliers()), columns));
       progress.update(t);
     }
     tr.events = sc.events();
@@ -115,14 +173,15 @@ Trace run(Assembly& a, const SimulateOptions& o, const Eigen::VectorXd& x0) {
   } else {
     coupling::CoSimulationOptions co;
     co.step = o.step;
-    co.scheme = o.held_interface ? coupling::InterfaceScheme::held : coupling::InterfaceScheme::ramp;
+    co.scheme =
+        o.held_interface ? coupling::InterfaceScheme::held : coupling::InterfaceScheme::ramp;
     coupling::CoSimulation cs(a, co);
     cs.initialize(0.0, x0);
-    tr.rows.push_back(sample(a, 0.0, cs.states(), cs.multipliers(), state_columns));
+    tr.rows.push_back(sample(a, 0.0, cs.states(), cs.multipliers(), columns));
     for (long k = 1; k <= steps; ++k) {
       cs.step();
       tr.max_violation = std::max(tr.max_violation, cs.constraint_violation());
-      tr.rows.push_back(sample(a, cs.time(), cs.states(), cs.multipliers(), state_columns));
+      tr.rows.push_back(sample(a, cs.time(), cs.states(), cs.multipliers(), columns));
       progress.update(cs.time());
     }
     tr.solver_stats = std::to_string(cs.num_subsystem_steps()) + " component steps";
@@ -131,14 +190,48 @@ Trace run(Assembly& a, const SimulateOptions& o, const Eigen::VectorXd& x0) {
   return tr;
 }
 
+// Prints each "mowersim: warning: ..." line on stderr.
+void warn(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::fprintf(stderr, "mowersim: warning: %s\n", w.c_str());
+}
+
+// Options that do nothing in the chosen coupling are refused, not silently ignored.
+void check_coupling_options(bool strong, bool cosim, bool interface_given, bool tolerances_given,
+                            const char* coupling_name) {
+  if (interface_given && !cosim) {
+    throw UsageError(std::string("--interface picks the co-simulation's reaction scheme and does "
+                                 "nothing with --coupling ") +
+                     coupling_name + "; drop it or use --coupling cosim");
+  }
+  if (tolerances_given && !strong) {
+    throw UsageError(std::string("--rtol/--atol are the strong coupling's IDA tolerances and do "
+                                 "nothing with --coupling ") +
+                     coupling_name +
+                     " (its accuracy is set by --step); drop them or use --coupling strong");
+  }
+}
+
+void check_tolerances(double rtol, double atol) {
+  if (!(rtol > 0.0 && rtol < 1.0)) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "--rtol must be in (0, 1), got %g", rtol);
+    throw UsageError(buf);
+  }
+  if (!(atol > 0.0)) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "--atol must be positive, got %g", atol);
+    throw UsageError(buf);
+  }
+}
+
 // One row per located state event: when, which component, which indicator, which way.
 std::string events_csv(const std::vector<coupling::StateEvent>& events) {
   std::ostringstream s;
   s.precision(15);
   s << "time_s,component,indicator,direction,description\n";
   for (const auto& e : events) {
-    s << e.time << "," << e.component << "," << e.indicator << "," << (e.rising ? "rising" : "falling")
-      << ",\"" << e.description << "\"\n";
+    s << e.time << "," << e.component << "," << e.indicator << ","
+      << (e.rising ? "rising" : "falling") << ",\"" << e.description << "\"\n";
   }
   return s.str();
 }
@@ -165,10 +258,12 @@ std::string svg(const Trace& t, const std::string& title) {
   if (ymax <= ymin) ymax = ymin + 1e-9;
   auto X = [&](double v) { return left + (w - left - right) * v / tmax; };
   auto Y = [&](double v) { return top + (h - top - bottom) * (ymax - v) / (ymax - ymin); };
-  static const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf", "#8c564b"};
+  static const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
+                                 "#ff7f0e", "#17becf", "#8c564b"};
   std::ostringstream s;
   s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h
-    << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
+    << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' "
+       "fill='white'/>\n";
   s << "<text x='" << left << "' y='22' font-size='14'>" << title << "</text>\n";
   s << "<rect x='" << left << "' y='" << top << "' width='" << w - left - right << "' height='"
     << h - top - bottom << "' fill='none' stroke='black'/>\n";
@@ -176,17 +271,20 @@ std::string svg(const Trace& t, const std::string& title) {
     const double v = ymin + (ymax - ymin) * i / 4.0, tv = tmax * i / 4.0;
     char label[32];
     std::snprintf(label, sizeof label, "%.3g", v * 1e3);
-    s << "<text x='" << left - 6 << "' y='" << Y(v) + 4 << "' text-anchor='end'>" << label << "</text>\n";
-    s << "<text x='" << X(tv) << "' y='" << h - bottom + 18 << "' text-anchor='middle'>" << tv << "</text>\n";
+    s << "<text x='" << left - 6 << "' y='" << Y(v) + 4 << "' text-anchor='end'>" << label
+      << "</text>\n";
+    s << "<text x='" << X(tv) << "' y='" << h - bottom + 18 << "' text-anchor='middle'>" << tv
+      << "</text>\n";
   }
-  s << "<text x='" << (left + w - right) / 2 << "' y='" << h - 10 << "' text-anchor='middle'>time (s)</text>\n";
-  s << "<text x='18' y='" << (top + h - bottom) / 2 << "' transform='rotate(-90 18 " << (top + h - bottom) / 2
-    << ")' text-anchor='middle'>displacement (mm)</text>\n";
+  s << "<text x='" << (left + w - right) / 2 << "' y='" << h - 10
+    << "' text-anchor='middle'>time (s)</text>\n";
+  s << "<text x='18' y='" << (top + h - bottom) / 2 << "' transform='rotate(-90 18 "
+    << (top + h - bottom) / 2 << ")' text-anchor='middle'>displacement (mm)</text>\n";
   for (std::size_t c = 1; c < ncol; ++c) {
     s << "<polyline fill='none' stroke-width='1.2' stroke='" << colors[(c - 1) % 7] << "' points='";
     for (const auto& r : t.rows) s << X(r[0]) << "," << Y(r[c]) << " ";
-    s << "'/>\n<text x='" << w - right + 10 << "' y='" << top + 16 * c << "' fill='" << colors[(c - 1) % 7]
-      << "'>" << t.columns[c] << "</text>\n";
+    s << "'/>\n<text x='" << w - right + 10 << "' y='" << top + 16 * c << "' fill='"
+      << colors[(c - 1) % 7] << "'>" << t.columns[c] << "</text>\n";
   }
   s << "</svg>\n";
   return s.str();
@@ -194,23 +292,36 @@ std::string svg(const Trace& t, const std::string& title) {
 
 }  // namespace
 
-int simulate(const SimulateOptions& o) {
-  if (!(o.stop_time > 0.0)) throw std::runtime_error("--stop-time must be positive");
-  if (!(o.step > 0.0) || o.step > o.stop_time) throw std::runtime_error("--step must be in (0, stop time]");
-  if (!(o.rtol > 0.0 && o.rtol < 1.0)) {
-    throw std::runtime_error("--rtol must be in (0, 1), got " + std::to_string(o.rtol));
-  }
-  if (!(o.atol > 0.0)) throw std::runtime_error("--atol must be positive, got " + std::to_string(o.atol));
-  const system::SystemSpec spec = system::read_ssd(o.ssd);
+namespace {
+
+// The system read and loaded, its joints checked (warnings printed): what every command on a
+// .ssd does first, after its options and output folder are checked.
+std::unique_ptr<Assembly> load_checked(const std::filesystem::path& ssd, bool accept_offsets,
+                                       system::SystemSpec& spec) {
+  spec = system::read_ssd(ssd);
   auto a = load(spec);
+  warn(check_joint_offsets(spec, *a, accept_offsets));
+  return a;
+}
+
+}  // namespace
+
+int simulate(const SimulateOptions& o) {
+  check_stop_time(o.stop_time, o.step);
+  const bool strong = o.coupling == Coupling::strong;
+  const std::string name = strong ? "strong" : "cosim";
+  check_coupling_options(strong, !strong, o.interface_given, o.tolerances_given, name.c_str());
+  check_tolerances(o.rtol, o.atol);
+  check_input_file(o.ssd, "system file");
+  check_output_folder(o.out);
+  system::SystemSpec spec;
+  auto a = load_checked(o.ssd, o.accept_offsets, spec);
+  const std::vector<Column> columns = resolve_variables(*a, o.variables);
   Eigen::VectorXd x0 = a->start_states();
   if (o.from_equilibrium) x0 = coupling::solve_static_equilibrium(*a, x0).x;
-  const Trace t = run(*a, o, x0);
-  const std::string name = o.coupling == Coupling::strong ? "strong" : "cosim";
+  const Trace t = run(*a, o, x0, columns);
   io::write_file_atomically(o.out / (name + ".csv"), csv(t));
-  if (o.coupling == Coupling::strong) {
-    io::write_file_atomically(o.out / "strong_events.csv", events_csv(t.events));
-  }
+  if (strong) io::write_file_atomically(o.out / "strong_events.csv", events_csv(t.events));
   std::printf("%s: %zu samples to %s, max constraint violation %.3g m, %.2f s wall (%s)\n",
               name.c_str(), t.rows.size(), (o.out / (name + ".csv")).c_str(), t.max_violation,
               t.wall_s, t.solver_stats.c_str());
@@ -221,7 +332,8 @@ namespace {
 std::string modes_table(const std::vector<coupling::Mode>& modes) {
   std::ostringstream s;
   char buf[160];
-  std::snprintf(buf, sizeof buf, "%5s %14s %12s %12s\n", "mode", "frequency_Hz", "damping", "residual");
+  std::snprintf(buf, sizeof buf, "%5s %14s %12s %12s\n", "mode", "frequency_Hz", "damping",
+                "residual");
   s << buf;
   int k = 0;
   for (const auto& m : modes) {
@@ -237,84 +349,177 @@ std::string modes_table(const std::vector<coupling::Mode>& modes) {
 }
 }  // namespace
 
-int linearize(const std::filesystem::path& ssd, const std::filesystem::path& out) {
-  const system::SystemSpec spec = system::read_ssd(ssd);
-  auto a = load(spec);
+int linearize(const LinearizeOptions& o) {
+  check_input_file(o.ssd, "system file");
+  check_output_folder(o.out);
+  system::SystemSpec spec;
+  auto a = load_checked(o.ssd, o.accept_offsets, spec);
   const auto eq = coupling::solve_static_equilibrium(*a, a->start_states());
   const coupling::Descriptor d = coupling::linearize(*a, 0.0, eq.x, eq.lambda);
-  coupling::write_descriptor(d, out);
+  coupling::write_descriptor(d, o.out);
   const auto modes = coupling::compute_modes(d);
-  coupling::write_modes(modes, out / "modes.json");
+  coupling::write_modes(modes, o.out / "modes.json");
   std::fputs(modes_table(modes).c_str(), stdout);
   std::printf("descriptor (%d states, %d multipliers) and modes written to %s\n", d.num_states,
-              d.num_multipliers, out.c_str());
+              d.num_multipliers, o.out.c_str());
   return 0;
 }
 
-int analyze(const std::filesystem::path& ssd, const std::filesystem::path& out, double stop_time) {
-  const system::SystemSpec spec = system::read_ssd(ssd);
-  std::ostringstream report;
-  report << "mowersim analyze " << ssd.string() << "\n\n";
-  auto a = load(spec);
-  report << a->subsystems().size() << " components, " << a->num_states() << " states, "
-         << a->num_multipliers() << " independent joint rows";
-  if (!a->dropped_rows().empty()) report << " (" << a->dropped_rows().size() << " redundant rows dropped)";
-  report << ", " << a->num_probes() << " probes\n\n";
+int linearize(const std::filesystem::path& ssd, const std::filesystem::path& out) {
+  return linearize(LinearizeOptions{.ssd = ssd, .out = out});
+}
+
+namespace {
+
+// summary.txt and stdout as the analysis goes: each part printed (and flushed) when it is known,
+// and summary.txt rewritten with everything so far plus a line saying what is still running, so
+// that a run stopped during the transient leaves the statics and modes, marked incomplete.
+class Report {
+ public:
+  explicit Report(std::filesystem::path file) : file_(std::move(file)) {}
+  std::ostringstream& text() { return text_; }
+  // Prints what was added since the last call and rewrites the file with `pending` appended.
+  void publish(const std::string& pending = {}) {
+    const std::string all = text_.str();
+    std::fputs(all.c_str() + printed_, stdout);
+    std::fflush(stdout);
+    printed_ = all.size();
+    io::write_file_atomically(file_, pending.empty() ? all : all + "\n" + pending + "\n");
+  }
+
+ private:
+  std::filesystem::path file_;
+  std::ostringstream text_;
+  std::size_t printed_ = 0;
+};
+
+void print_transient(std::ostringstream& s, const char* what, const Trace& t) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "  %s: %.2f s wall, max constraint violation %.2e m (%s)\n", what,
+                t.wall_s, t.max_violation, t.solver_stats.c_str());
+  s << buf;
+}
+
+}  // namespace
+
+int analyze(const AnalyzeOptions& o) {
+  const char* coupling_name = o.strong && o.cosim ? "both" : o.strong ? "strong" : "cosim";
+  if (o.transient) {
+    check_stop_time(o.stop_time, o.step);
+    check_coupling_options(o.strong, o.cosim, o.interface_given, o.tolerances_given, coupling_name);
+    check_tolerances(o.rtol, o.atol);
+  }
+  check_input_file(o.ssd, "system file");
+  check_output_folder(o.out);
+  system::SystemSpec spec;
+  auto a = load_checked(o.ssd, o.accept_offsets, spec);
+
+  Report report(o.out / "summary.txt");
+  auto& r = report.text();
+  r << "mowersim analyze " << o.ssd.string() << "\n\n";
+  r << a->subsystems().size() << " components, " << a->num_states() << " states, "
+    << a->num_multipliers() << " independent joint rows";
+  if (!a->dropped_rows().empty())
+    r << " (" << a->dropped_rows().size() << " redundant rows dropped)";
+  r << ", " << a->num_probes() << " probes\n\n";
+  report.publish("Static equilibrium: running");
 
   // 1. Static equilibrium under gravity.
   const auto eq = coupling::solve_static_equilibrium(*a, a->start_states());
   a->derivatives(0.0, eq.x, eq.lambda);
   const Eigen::VectorXd sag = a->probe_rows() * a->port_motions();
-  report << "Static equilibrium (" << eq.iterations << " Newton iterations, residual " << eq.residual << "):\n";
+  r << "Static equilibrium (" << eq.iterations << " Newton iterations, residual " << eq.residual
+    << "):\n";
   for (int i = 0; i < sag.size(); ++i) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "  %-4s %10.4f mm\n", a->probe_names()[i].c_str(), sag[i] * 1e3);
-    report << buf;
+    r << buf;
   }
+  report.publish("Modes: running");
 
   // 2. Linearized modes at the equilibrium.
   const coupling::Descriptor d = coupling::linearize(*a, 0.0, eq.x, eq.lambda);
-  coupling::write_descriptor(d, out / "linearized");
+  coupling::write_descriptor(d, o.out / "linearized");
   const auto modes = coupling::compute_modes(d);
-  coupling::write_modes(modes, out / "linearized" / "modes.json");
-  report << "\nModes at the static equilibrium:\n" << modes_table(modes);
-
-  // 3. Released from the reference (undeformed) pose under gravity, both couplings.
-  SimulateOptions o;
-  o.ssd = ssd;
-  o.stop_time = stop_time;
-  o.step = 1e-3;
-  o.coupling = Coupling::strong;
-  const Trace strong = run(*a, o, a->start_states());
-  auto b = load(spec);  // a fresh assembly: co-simulation instances from the start values
-  o.coupling = Coupling::cosim;
-  const Trace cosim = run(*b, o, b->start_states());
-  double peak = 0.0, diff = 0.0;
-  for (std::size_t r = 0; r < strong.rows.size() && r < cosim.rows.size(); ++r) {
-    for (std::size_t c = 1; c < strong.columns.size(); ++c) {
-      peak = std::max(peak, std::abs(strong.rows[r][c]));
-      diff = std::max(diff, std::abs(strong.rows[r][c] - cosim.rows[r][c]));
-    }
+  coupling::write_modes(modes, o.out / "linearized" / "modes.json");
+  r << "\nModes at the static equilibrium:\n" << modes_table(modes);
+  std::string files = "linearized/{E,A,B,C}.mtx, linearized/index.json, linearized/modes.json";
+  if (!o.transient) {
+    r << "\nTransient: not run (--no-transient)\n\nFiles: " << files << "\n";
+    report.publish();
+    std::printf("results written to %s\n", o.out.c_str());
+    return 0;
   }
-  io::write_file_atomically(out / "transient_strong.csv", csv(strong));
-  io::write_file_atomically(out / "transient_cosim.csv", csv(cosim));
-  io::write_file_atomically(out / "transient_strong.svg",
-                            svg(strong, "Released under gravity from the reference pose: probes, strong coupling (IDA + KLU)"));
+
+  // 3. A transient under gravity with the chosen couplings, from the reference (undeformed)
+  // pose or the equilibrium.
   char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "\nTransient, %.2f s released under gravity from the reference pose:\n"
-                "  strong coupling (IDA + KLU): %.2f s wall, max constraint violation %.2e m\n"
-                "  co-simulation (1 ms, implicit): %.2f s wall, max constraint violation %.2e m\n"
-                "  largest probe difference %.3e m = %.3f %% of the peak %.3e m\n",
-                stop_time, strong.wall_s, strong.max_violation, cosim.wall_s, cosim.max_violation,
-                diff, 100.0 * diff / peak, peak);
-  report << buf;
-  report << "\nFiles: linearized/{E,A,B,C}.mtx, linearized/index.json, linearized/modes.json,\n"
-            "       transient_strong.csv, transient_cosim.csv, transient_strong.svg\n";
-  io::write_file_atomically(out / "summary.txt", report.str());
-  std::fputs(report.str().c_str(), stdout);
-  std::printf("results written to %s\n", out.c_str());
+  const char* from = o.from_equilibrium ? "from the static equilibrium (stays at rest)"
+                                        : "released under gravity from the reference pose";
+  std::snprintf(buf, sizeof buf, "\nTransient, %g s %s, every %g s:\n", o.stop_time, from, o.step);
+  r << buf;
+  const std::string pending = "Transient: running (this file is rewritten when it ends)";
+  report.publish(pending);
+  SimulateOptions so;
+  so.ssd = o.ssd;
+  so.stop_time = o.stop_time;
+  so.step = o.step;
+  so.held_interface = o.held_interface;
+  so.rtol = o.rtol;
+  so.atol = o.atol;
+  Trace strong, cosim;
+  try {
+    if (o.strong) {
+      so.coupling = Coupling::strong;
+      strong = run(*a, so, o.from_equilibrium ? eq.x : a->start_states(), {});
+      io::write_file_atomically(o.out / "transient_strong.csv", csv(strong));
+      print_transient(r, "strong coupling (IDA + KLU)", strong);
+      files += ", transient_strong.csv";
+      report.publish(o.cosim ? pending : std::string());
+    }
+    if (o.cosim) {
+      auto b = load(spec);  // a fresh assembly: co-simulation instances from the start values
+      so.coupling = Coupling::cosim;
+      cosim = run(*b, so, o.from_equilibrium ? eq.x : b->start_states(), {});
+      io::write_file_atomically(o.out / "transient_cosim.csv", csv(cosim));
+      std::snprintf(buf, sizeof buf, "co-simulation (%g ms, implicit, %s interface)", o.step * 1e3,
+                    o.held_interface ? "held" : "ramp");
+      print_transient(r, buf, cosim);
+      files += ", transient_cosim.csv";
+    }
+  } catch (const std::exception& e) {
+    r << "  failed: " << e.what() << "\n";
+    report.publish();
+    throw;
+  }
+  if (o.strong && o.cosim) {
+    double peak = 0.0, diff = 0.0;
+    for (std::size_t i = 0; i < strong.rows.size() && i < cosim.rows.size(); ++i) {
+      for (std::size_t c = 1; c < strong.columns.size(); ++c) {
+        peak = std::max(peak, std::abs(strong.rows[i][c]));
+        diff = std::max(diff, std::abs(strong.rows[i][c] - cosim.rows[i][c]));
+      }
+    }
+    std::snprintf(buf, sizeof buf,
+                  "  largest probe difference %.3e m = %.3f %% of the peak %.3e m\n", diff,
+                  peak > 0.0 ? 100.0 * diff / peak : 0.0, peak);
+    r << buf;
+  }
+  const Trace& shown = o.strong ? strong : cosim;
+  const std::string plot = o.strong ? "transient_strong.svg" : "transient_cosim.svg";
+  const std::string title =
+      std::string(o.from_equilibrium ? "From the static equilibrium"
+                                     : "Released under gravity from the reference pose") +
+      ": probes, " + (o.strong ? "strong coupling (IDA + KLU)" : "co-simulation");
+  io::write_file_atomically(o.out / plot, svg(shown, title));
+  r << "\nFiles: " << files << ", " << plot << "\n";
+  report.publish();
+  std::printf("results written to %s\n", o.out.c_str());
   return 0;
+}
+
+int analyze(const std::filesystem::path& ssd, const std::filesystem::path& out, double stop_time) {
+  return analyze(AnalyzeOptions{.ssd = ssd, .out = out, .stop_time = stop_time});
 }
 
 }  // namespace mowersim::cli
