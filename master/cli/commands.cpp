@@ -379,11 +379,13 @@ class Report {
   explicit Report(std::filesystem::path file) : file_(std::move(file)) {}
   std::ostringstream& text() { return text_; }
   // Prints what was added since the last call and rewrites the file with `pending` appended.
-  void publish(const std::string& pending = {}) {
+  void publish(const std::string& pending = {}, bool print = true) {
     const std::string all = text_.str();
-    std::fputs(all.c_str() + printed_, stdout);
-    std::fflush(stdout);
-    printed_ = all.size();
+    if (print) {
+      std::fputs(all.c_str() + printed_, stdout);
+      std::fflush(stdout);
+      printed_ = all.size();
+    }
     io::write_file_atomically(file_, pending.empty() ? all : all + "\n" + pending + "\n");
   }
 
@@ -400,6 +402,9 @@ void print_transient(std::ostringstream& s, const char* what, const Trace& t) {
   s << buf;
 }
 
+int analyze_steps(const AnalyzeOptions& o, const system::SystemSpec& spec, Assembly& assembly,
+                  Report& report);
+
 }  // namespace
 
 int analyze(const AnalyzeOptions& o) {
@@ -413,8 +418,29 @@ int analyze(const AnalyzeOptions& o) {
   check_output_folder(o.out);
   system::SystemSpec spec;
   auto a = load_checked(o.ssd, o.accept_offsets, spec);
-
   Report report(o.out / "summary.txt");
+  try {
+    return analyze_steps(o, spec, *a, report);
+  } catch (const std::exception& e) {
+    // The parts known so far stay in summary.txt, followed by the failure (printed on stderr by
+    // main, once).
+    report.text() << "\nfailed: " << e.what() << "\n";
+    report.publish({}, false);
+    throw;
+  }
+}
+
+int analyze(const std::filesystem::path& ssd, const std::filesystem::path& out, double stop_time) {
+  return analyze(AnalyzeOptions{.ssd = ssd, .out = out, .stop_time = stop_time});
+}
+
+namespace {
+
+// analyze's work once the options, files and joints are checked; each part published on `report`
+// as soon as it is known.
+int analyze_steps(const AnalyzeOptions& o, const system::SystemSpec& spec, Assembly& assembly,
+                  Report& report) {
+  Assembly* a = &assembly;
   auto& r = report.text();
   r << "mowersim analyze " << o.ssd.string() << "\n\n";
   r << a->subsystems().size() << " components, " << a->num_states() << " states, "
@@ -468,7 +494,7 @@ int analyze(const AnalyzeOptions& o) {
   so.rtol = o.rtol;
   so.atol = o.atol;
   Trace strong, cosim;
-  try {
+  {
     if (o.strong) {
       so.coupling = Coupling::strong;
       strong = run(*a, so, o.from_equilibrium ? eq.x : a->start_states(), {});
@@ -487,10 +513,6 @@ int analyze(const AnalyzeOptions& o) {
       print_transient(r, buf, cosim);
       files += ", transient_cosim.csv";
     }
-  } catch (const std::exception& e) {
-    r << "  failed: " << e.what() << "\n";
-    report.publish();
-    throw;
   }
   if (o.strong && o.cosim) {
     double peak = 0.0, diff = 0.0;
@@ -518,8 +540,6 @@ int analyze(const AnalyzeOptions& o) {
   return 0;
 }
 
-int analyze(const std::filesystem::path& ssd, const std::filesystem::path& out, double stop_time) {
-  return analyze(AnalyzeOptions{.ssd = ssd, .out = out, .stop_time = stop_time});
-}
+}  // namespace
 
 }  // namespace mowersim::cli
