@@ -72,7 +72,7 @@ Command add_simulate_command(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "simulate", "Transient run of a system (.ssd); CSV of the probes and chosen variables");
   c->add_option("system", o->ssd, kSystemHelp)->required();
-  c->add_option("--stop-time", o->stop_time, "End time, s")->required();
+  c->add_option("--stop-time", o->stop_time, "End time, s");
   c->add_option("--coupling", *coupling, "strong (IDA + KLU) or cosim (fmi2DoStep, implicit)")
       ->check(one_of({"strong", "cosim"}));
   CLI::Option* interface_opt =
