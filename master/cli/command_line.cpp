@@ -71,7 +71,7 @@ Command add_simulate_command(CLI::App& app) {
   auto interface = std::make_shared<std::string>("ramp");
   CLI::App* c = app.add_subcommand(
       "simulate", "Transient run of a system (.ssd); CSV of the probes and chosen variables");
-  c->add_option("system", o->ssd, kSystemHelp)->required();
+  c->add_option("SYSTEM.ssd", o->ssd, kSystemHelp)->required();
   c->add_option("--stop-time", o->stop_time, "End time, s");
   c->add_option("--coupling", *coupling, "strong (IDA + KLU) or cosim (fmi2DoStep, implicit)")
       ->check(one_of({"strong", "cosim"}));
@@ -101,7 +101,7 @@ Command add_linearize_command(CLI::App& app) {
   auto o = std::make_shared<LinearizeOptions>();
   CLI::App* c = app.add_subcommand(
       "linearize", "Descriptor matrices E, A, B, C and modes at static equilibrium");
-  c->add_option("system", o->ssd, kSystemHelp)->required();
+  c->add_option("SYSTEM.ssd", o->ssd, kSystemHelp)->required();
   c->add_option("--out", o->out, "Output folder");
   c->add_flag("--accept-offsets", o->accept_offsets, kOffsetsHelp);
   return {c, [o] { return linearize(*o); }};
@@ -114,7 +114,7 @@ Command add_analyze_command(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "analyze",
       "Static equilibrium, modes, and a transient (both couplings compared) of a system");
-  c->add_option("system", o->ssd, kSystemHelp)->required();
+  c->add_option("SYSTEM.ssd", o->ssd, kSystemHelp)->required();
   c->add_option("--out", o->out, "Output folder");
   std::vector<CLI::Option*> transient_only;
   transient_only.push_back(c->add_option("--stop-time", o->stop_time, "Transient length, s"));
@@ -153,7 +153,7 @@ Command add_info_command(CLI::App& app) {
       "info",
       "List a system's or an FMU's components, ports (reference positions), states, "
       "inputs, outputs and parameters with units and values; a system's joints and probes");
-  c->add_option("file", *file, "System structure file (.ssd) or FMU (.fmu)")->required();
+  c->add_option("FILE", *file, "System structure file (.ssd) or FMU (.fmu)")->required();
   return {c, [file] { return info(*file); }};
 }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "master/cli/checks.hpp"
+#include "master/cli/commands.hpp"
 #include "master/coupling/fmu_subsystem.hpp"
 #include "master/import/fmu.hpp"
 #include "master/system/ssd_reader.hpp"
@@ -258,7 +259,7 @@ int info(const std::filesystem::path& file) {
   } else if (ext == ".ssd") {
     std::fputs(describe_system(file).c_str(), stdout);
   } else {
-    throw std::runtime_error("info " + file.string() + ": give a system (.ssd) or an FMU (.fmu)");
+    throw UsageError("info " + file.string() + ": give a system (.ssd) or an FMU (.fmu)");
   }
   return 0;
 }

@@ -87,6 +87,8 @@ cli_expect(MisspelledOptionValueIsACommandLineError 2
   simulate ${example} --stop-time 0.01 --coupling strnog)
 cli_expect(MisspelledOptionIsACommandLineError 2 "The following arguments? (was|were) not expected: [^\n]*--stop-tme"
   analyze ${example} --stop-tme 1)
+cli_expect(MissingSystemArgumentIsACommandLineError 2 "SYSTEM.ssd is required \\(mowersim simulate --help\\)"
+  simulate --stop-time 0.01)
 cli_expect(MissingSystemFileIsNamedWithTheCause 1
   "cannot read system file [^\n]*no_such_system.ssd: No such file or directory"
   analyze ${CMAKE_CURRENT_SOURCE_DIR}/no_such_system.ssd --out ${out}/bad)
