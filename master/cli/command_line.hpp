@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,17 @@ struct Command {
 // A CLI11 validator accepting only one of `allowed`; its message names the value given and the
 // choices ("--coupling: 'strnog' is not one of strong, cosim").
 CLI::Validator one_of(std::vector<std::string> allowed);
+
+// A command written as `void add(CLI::App&, Options&, CLI::App*& command)` plus
+// `int run(const Options&)` (modes, calibrate), wrapped as a Command.
+template <class Options>
+Command command_from(CLI::App& app, void (*add)(CLI::App&, Options&, CLI::App*&),
+                     int (*run)(const Options&)) {
+  auto options = std::make_shared<Options>();
+  CLI::App* command = nullptr;
+  add(app, *options, command);
+  return {command, [options, run] { return run(*options); }};
+}
 
 Command add_demo_command(CLI::App& app, const std::filesystem::path& default_fmu_dir);
 Command add_simulate_command(CLI::App& app);

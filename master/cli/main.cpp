@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "master/cli/command_line.hpp"
+#include "master/cli/modes_command.hpp"
 
 namespace {
 std::filesystem::path default_fmu_dir() {
@@ -21,8 +22,9 @@ int main(int argc, char** argv) {
   app.option_defaults()->always_capture_default();  // --help shows every default
   app.footer(
       "Results go to --out, by default out/<command> below the working directory (out/analysis, "
-      "out/simulate, out/linearized, out/demo).\nExit status: 0 done, 1 the run failed, 2 a "
-      "command-line error; a failure prints one line 'mowersim: error: ...'. See docs/cli.md.\n");
+      "out/simulate, out/linearized, out/demo, out/modes, out/calibration).\nExit status: 0 done, "
+      "1 the run failed, 2 a command-line error; a failure prints one line 'mowersim: error: "
+      "...'. See docs/cli.md.\n");
 
   const std::vector<Command> commands{
       add_demo_command(app, default_fmu_dir()),
@@ -30,6 +32,8 @@ int main(int argc, char** argv) {
       add_linearize_command(app),
       add_analyze_command(app),
       add_info_command(app),
+      command_from(app, add_modes_command, modes),
+      command_from(app, add_calibrate_command, calibrate),
   };
   return run_command_line(app, commands, argc, argv);
 }
