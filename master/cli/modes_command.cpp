@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "master/cli/checks.hpp"
 #include "master/coupling/assembly.hpp"
 #include "master/coupling/fmu_subsystem.hpp"
 #include "master/coupling/statics.hpp"
@@ -65,6 +66,7 @@ ModalSolution solve_named_modes(const system::SystemSpec& spec, double fmax_hz,
     subsystems.push_back(std::make_unique<coupling::FmuSubsystem>(c, spec.gravity));
   }
   coupling::Assembly a(std::move(subsystems), spec.joints, spec.probes);
+  check_joint_offsets(spec, a, false);  // throws for ports apart in the reference pose
   r.load_s = since(t0);
   t0 = Clock::now();
   const auto eq = coupling::solve_static_equilibrium(a, a.start_states());
@@ -323,6 +325,10 @@ Eigen::MatrixXcd shapes_at(const nlohmann::json& j, const std::vector<std::strin
 
 int modes(const ModesOptions& o) {
   if (!(o.fmax_hz > 0.0)) throw std::runtime_error("--fmax must be positive");
+  check_input_file(o.ssd, "system file");
+  if (!o.reference.empty()) check_input_file(o.reference, "reference table");
+  if (!o.compare.empty()) check_input_file(o.compare, "modes file");
+  check_output_folder(o.out);
   const auto start = Clock::now();
   const system::SystemSpec spec = system::read_ssd(o.ssd);
   const ModalSolution s = solve_named_modes(spec, o.fmax_hz, o.chassis);
@@ -414,14 +420,13 @@ int modes(const ModesOptions& o) {
 
 void add_modes_command(CLI::App& app, ModesOptions& o, CLI::App*& cmd) {
   cmd = app.add_subcommand("modes", "Modes of a system up to --fmax at its static equilibrium (sparse shift-invert), named from their shapes");
-  cmd->add_option("system", o.ssd, "System structure file (.ssd)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("system", o.ssd, "System structure file (.ssd)")->required();
   cmd->add_option("--fmax", o.fmax_hz, "Upper end of the band, Hz")->capture_default_str();
   cmd->add_option("--out", o.out, "Output folder (modes.csv, modes.json, summary.txt)")->capture_default_str();
   cmd->add_flag("--dense", o.dense, "Also solve with the dense eigen-solver and compare");
   cmd->add_flag("--export-matrices", o.export_matrices, "Write E, A, B, C (Matrix Market) and index.json to OUT/matrices");
-  cmd->add_option("--reference", o.reference, "Modal table CSV (mode,<column>_hz,...) to compare with, e.g. vehicles/mtr122/table2.csv")
-      ->check(CLI::ExistingFile);
-  cmd->add_option("--compare", o.compare, "Another modes.json: MAC between its shapes and ours (OUT/mac.csv)")->check(CLI::ExistingFile);
+  cmd->add_option("--reference", o.reference, "Modal table CSV (mode,<column>_hz,...) to compare with, e.g. vehicles/mtr122/table2.csv");
+  cmd->add_option("--compare", o.compare, "Another modes.json: MAC between its shapes and ours (OUT/mac.csv)");
   cmd->add_option("--chassis", o.chassis, "Components of the chassis for the names (default: beams and plates)")->delimiter(',');
 }
 
@@ -506,6 +511,9 @@ std::string parameter_unit(const std::string& parameter) {
 
 int calibrate(const CalibrateOptions& o) {
   if (o.parameters.empty()) throw std::runtime_error("--parameters: at least one parameter is needed");
+  check_input_file(o.ssd, "system file");
+  check_input_file(o.targets, "targets table");
+  check_output_folder(o.out);
   const auto start = Clock::now();
   system::SystemSpec spec = system::read_ssd(o.ssd);
   const ModalTable targets = read_modal_table(o.targets);
@@ -682,8 +690,8 @@ int calibrate(const CalibrateOptions& o) {
 
 void add_calibrate_command(CLI::App& app, CalibrateOptions& o, CLI::App*& cmd) {
   cmd = app.add_subcommand("calibrate", "Fit parameters of a system to target modal frequencies (writes a calibrated .ssv and a report)");
-  cmd->add_option("system", o.ssd, "System structure file (.ssd)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--targets", o.targets, "Modal table CSV: mode,frequency_hz (or fe_hz)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("system", o.ssd, "System structure file (.ssd)")->required();
+  cmd->add_option("--targets", o.targets, "Modal table CSV: mode,frequency_hz (or fe_hz)")->required();
   cmd->add_option("--parameters", o.parameters,
                   "COMPONENT.PARAMETER[=FIRST_GUESS],... (component globs: tire_f? sets both front tires to one value)")
       ->required()
