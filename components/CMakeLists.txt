@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(rigid_body)
 add_subdirectory(tire)
+add_subdirectory(shaker)
 add_subdirectory(beam)
 add_subdirectory(plate)

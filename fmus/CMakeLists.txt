@@ -75,6 +75,7 @@ endfunction()
 
 mowersim_add_fmu(Tire BINDING bindings/tire.cpp LIBS mowersim_tire)
 mowersim_add_fmu(RigidBody BINDING bindings/rigid_body.cpp LIBS mowersim_rigid_body)
+mowersim_add_fmu(Shaker BINDING bindings/shaker.cpp LIBS mowersim_shaker)
 mowersim_add_fmu(TimoshenkoBeam BINDING bindings/timoshenko_beam.cpp LIBS mowersim_beam)
 mowersim_add_fmu(CraigBamptonPlate BINDING bindings/craig_bampton_plate.cpp LIBS mowersim_cb_plate
   RESOURCES_DIR ${MOWERSIM_PLATE_RESOURCE} RESOURCES_DEPENDS cb_plate_resource

@@ -1,7 +1,8 @@
 add_executable(fmu_tests
   tire_fmu_test.cpp rigid_body_fmu_test.cpp directional_derivative_test.cpp
   cs_me_agreement_test.cpp misuse_test.cpp fmu_state_test.cpp model_description_test.cpp
-  importer_errors_test.cpp fmu_test_support.cpp beam_fmu_test.cpp plate_fmu_test.cpp)
+  importer_errors_test.cpp fmu_test_support.cpp beam_fmu_test.cpp plate_fmu_test.cpp
+  shaker_fmu_test.cpp)
 target_link_libraries(fmu_tests PRIVATE mowersim_import mowersim_analysis Eigen3::Eigen
   mowersim_beam mowersim_plate_resource
   SUNDIALS::cvode_static SUNDIALS::sunlinsoldense_static SUNDIALS::sunmatrixdense_static
