@@ -1,0 +1,397 @@
+#include "master/io/uff58.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "master/io/atomic_file.hpp"
+
+namespace mowersim::io {
+
+UffError::UffError(const std::string& file, int line, const std::string& message)
+    : std::runtime_error(file + ":" + std::to_string(line) + ": " + message),
+      file_(file),
+      line_(line),
+      message_(message) {}
+
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t");
+  return s.substr(b, e - b + 1);
+}
+
+std::string field(const std::string& line, std::size_t begin, std::size_t width) {
+  if (begin >= line.size()) return "";
+  return line.substr(begin, width);
+}
+
+std::vector<std::string> tokens(const std::string& line) {
+  std::istringstream s(line);
+  std::vector<std::string> out;
+  for (std::string t; s >> t;) out.push_back(t);
+  return out;
+}
+
+// Lines of the text without their end-of-line characters (LF or CR LF).
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    std::string l = text.substr(start, end - start);
+    if (!l.empty() && l.back() == '\r') l.pop_back();
+    lines.push_back(std::move(l));
+    start = end + 1;
+  }
+  return lines;
+}
+
+bool is_delimiter(const std::string& line) {
+  return trim(field(line, 0, 6)) == "-1" && trim(line) == "-1";
+}
+
+// Reads the dataset lines of one file, tracking line numbers for messages.
+class Cursor {
+ public:
+  Cursor(const std::vector<std::string>& lines, std::string file)
+      : lines_(lines), file_(std::move(file)) {}
+  bool done() const { return i_ >= lines_.size(); }
+  int line() const { return static_cast<int>(i_) + 1; }  // 1-based number of the next line
+  const std::string& peek() const { return lines_[i_]; }
+  const std::string& next(const char* what) {
+    if (done()) fail(line(), std::string("file ends inside dataset 58, expected ") + what);
+    return lines_[i_++];
+  }
+  [[noreturn]] void fail(int line, const std::string& message) const {
+    throw UffError(file_, line, message);
+  }
+
+ private:
+  const std::vector<std::string>& lines_;
+  std::string file_;
+  std::size_t i_ = 0;
+};
+
+int parse_int(const Cursor& c, int line, const std::string& text, const char* what) {
+  const std::string t = trim(text);
+  std::size_t used = 0;
+  int v = 0;
+  try {
+    v = std::stoi(t, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (t.empty() || used != t.size()) {
+    c.fail(line, std::string(what) + ": '" + t + "' is not an integer");
+  }
+  return v;
+}
+
+double parse_real(const Cursor& c, int line, const std::string& text, const char* what) {
+  std::string t = trim(text);
+  std::replace(t.begin(), t.end(), 'D', 'E');  // Fortran double-precision exponent
+  std::replace(t.begin(), t.end(), 'd', 'e');
+  char* end = nullptr;
+  const double v = t.empty() ? 0.0 : std::strtod(t.c_str(), &end);
+  if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(v)) {
+    c.fail(line, std::string(what) + ": '" + trim(text) + "' is not a finite number");
+  }
+  return v;
+}
+
+// Fields of a numeric line: whitespace-separated when there are exactly `widths.size()` of them
+// (free-format writers), else the fixed columns of the standard's format.
+std::vector<std::string> numeric_fields(const std::string& line, const std::vector<int>& widths) {
+  std::vector<std::string> t = tokens(line);
+  if (t.size() == widths.size()) return t;
+  // Fixed columns up to the end of the line: a short line gives fewer fields (the count of
+  // numbers is checked against record 7 at the end of the dataset).
+  std::vector<std::string> out;
+  std::size_t pos = 0;
+  for (int w : widths) {
+    if (trim(field(line, pos, std::string::npos)).empty()) break;
+    out.push_back(field(line, pos, w));
+    pos += w;
+  }
+  return out;
+}
+
+UffAxis parse_axis(Cursor& c, const char* which) {
+  const int ln = c.line();
+  const std::string l = c.next(which);
+  // I10,3I5,2(1X,20A1)
+  UffAxis a;
+  const std::string what = std::string(which) + ": ";
+  a.data_type = parse_int(c, ln, field(l, 0, 10), (what + "specific data type").c_str());
+  a.length_exponent = parse_int(c, ln, field(l, 10, 5), (what + "length exponent").c_str());
+  a.force_exponent = parse_int(c, ln, field(l, 15, 5), (what + "force exponent").c_str());
+  a.temperature_exponent =
+      parse_int(c, ln, field(l, 20, 5), (what + "temperature exponent").c_str());
+  a.label = trim(field(l, 26, 20));
+  a.unit = trim(field(l, 47, 20));
+  return a;
+}
+
+Uff58Record parse_record(Cursor& c) {
+  Uff58Record r;
+  for (int i = 0; i < 5; ++i) r.id_lines[i] = trim(c.next("ID line (records 1-5)"));
+  // Record 6: 2(I5,I10),2(1X,10A1,I10,I4)
+  {
+    const int ln = c.line();
+    const std::string l = c.next("DOF identification (record 6)");
+    std::vector<std::string> t = tokens(l);
+    std::vector<std::string> f;
+    if (t.size() == 10) {
+      f = t;
+    } else {
+      f = {field(l, 0, 5),   field(l, 5, 10), field(l, 15, 5),  field(l, 20, 10), field(l, 31, 10),
+           field(l, 41, 10), field(l, 51, 4), field(l, 56, 10), field(l, 66, 10), field(l, 76, 4)};
+    }
+    r.function_type = parse_int(c, ln, f[0], "record 6 function type");
+    r.function_id = parse_int(c, ln, f[1], "record 6 function identification number");
+    r.version = parse_int(c, ln, f[2], "record 6 version number");
+    r.load_case = parse_int(c, ln, f[3], "record 6 load case");
+    r.response_entity = trim(f[4]);
+    r.response_node = parse_int(c, ln, f[5], "record 6 response node");
+    r.response_direction = parse_int(c, ln, f[6], "record 6 response direction");
+    r.reference_entity = trim(f[7]);
+    r.reference_node = parse_int(c, ln, f[8], "record 6 reference node");
+    r.reference_direction = parse_int(c, ln, f[9], "record 6 reference direction");
+    for (int d : {r.response_direction, r.reference_direction}) {
+      if (d < -6 || d > 6)
+        c.fail(ln, "record 6 direction " + std::to_string(d) + " is not in -6..6");
+    }
+  }
+  // Record 7: 3I10,3E13.5
+  int n = 0;
+  double x_min = 0.0, dx = 0.0;
+  {
+    const int ln = c.line();
+    const std::string l = c.next("data form (record 7)");
+    std::vector<std::string> f = numeric_fields(l, {10, 10, 10, 13, 13, 13});
+    f.resize(6);  // missing fields fail as empty numbers below
+    const int type = parse_int(c, ln, f[0], "record 7 ordinate data type");
+    if (type != 2 && type != 4 && type != 5 && type != 6) {
+      c.fail(ln, "record 7 ordinate data type " + std::to_string(type) +
+                     " is not 2, 4 (real) or 5, 6 (complex)");
+    }
+    r.ordinate_type = static_cast<UffOrdinate>(type);
+    n = parse_int(c, ln, f[1], "record 7 number of data points");
+    if (n < 0) c.fail(ln, "record 7 number of data points " + std::to_string(n) + " is negative");
+    const int spacing = parse_int(c, ln, f[2], "record 7 abscissa spacing");
+    if (spacing != 0 && spacing != 1) {
+      c.fail(ln, "record 7 abscissa spacing " + std::to_string(spacing) +
+                     " is not 0 (uneven) or 1 (even)");
+    }
+    r.even = spacing == 1;
+    x_min = parse_real(c, ln, f[3], "record 7 abscissa minimum");
+    dx = parse_real(c, ln, f[4], "record 7 abscissa increment");
+    r.z_value = parse_real(c, ln, f[5], "record 7 z-axis value");
+  }
+  r.abscissa = parse_axis(c, "abscissa data characteristics (record 8)");
+  r.ordinate = parse_axis(c, "ordinate data characteristics (record 9)");
+  r.denominator = parse_axis(c, "ordinate denominator characteristics (record 10)");
+  r.z_axis = parse_axis(c, "z-axis data characteristics (record 11)");
+  // Record 12.
+  const bool complex = r.ordinate_type == UffOrdinate::complex_single ||
+                       r.ordinate_type == UffOrdinate::complex_double;
+  const bool dbl =
+      r.ordinate_type == UffOrdinate::real_double || r.ordinate_type == UffOrdinate::complex_double;
+  // Numbers per point and the field widths of one full line.
+  const int per_point = (complex ? 2 : 1) + (r.even ? 0 : 1);
+  std::vector<int> widths;
+  if (!dbl) {
+    widths.assign(6, 13);
+  } else if (r.even) {
+    widths.assign(4, 20);
+  } else if (complex) {
+    widths = {13, 20, 20};
+  } else {
+    widths = {13, 20, 13, 20};
+  }
+  const std::size_t total = static_cast<std::size_t>(n) * per_point;
+  std::vector<double> values;
+  values.reserve(total);
+  while (values.size() < total) {
+    const int ln = c.line();
+    if (c.done() || is_delimiter(c.peek())) {
+      c.fail(ln, "record 12 holds " + std::to_string(values.size()) + " numbers, record 7 of " +
+                     "this dataset announces " + std::to_string(n) + " points (" +
+                     std::to_string(total) + " numbers)");
+    }
+    const std::string l = c.next("data (record 12)");
+    const std::size_t remaining = total - values.size();
+    std::vector<int> w = widths;
+    if (remaining < w.size()) w.resize(remaining);
+    const std::vector<std::string> f = numeric_fields(l, w);
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      values.push_back(parse_real(c, ln, f[k], "record 12 value"));
+    }
+    if (tokens(l).size() > w.size()) {
+      c.fail(ln, "record 12 line holds more numbers than the " + std::to_string(w.size()) +
+                     " expected");
+    }
+  }
+  r.x.resize(n);
+  r.y.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const double* p = values.data() + static_cast<std::size_t>(i) * per_point;
+    if (r.even) {
+      r.x[i] = x_min + i * dx;
+    } else {
+      r.x[i] = *p++;
+    }
+    r.y[i] = complex ? std::complex<double>(p[0], p[1]) : std::complex<double>(p[0], 0.0);
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<Uff58Record> parse_uff58(const std::string& text, const std::string& file) {
+  const std::vector<std::string> lines = split_lines(text);
+  Cursor c(lines, file);
+  std::vector<Uff58Record> records;
+  while (!c.done()) {
+    const int ln = c.line();
+    const std::string l = c.next("a dataset");
+    if (trim(l).empty()) continue;
+    if (!is_delimiter(l)) c.fail(ln, "expected '    -1' opening a dataset, got '" + trim(l) + "'");
+    const int id_line = c.line();
+    const std::string id = trim(field(c.next("a dataset number after '-1'"), 0, 6));
+    if (id == "58") {
+      records.push_back(parse_record(c));
+      const int end = c.line();
+      if (c.done() || !is_delimiter(c.next("'    -1'"))) {
+        c.fail(end, "dataset 58 does not end with '    -1' after its data");
+      }
+    } else if (id == "58b") {
+      c.fail(id_line, "binary dataset 58b is not supported (ASCII dataset 58 only)");
+    } else {
+      // Another dataset (units 164, header 151, geometry 15 ...): skipped to its end.
+      while (true) {
+        if (c.done()) c.fail(id_line, "dataset '" + id + "' is not closed by '    -1'");
+        if (is_delimiter(c.next("'    -1'"))) break;
+      }
+    }
+  }
+  return records;
+}
+
+std::vector<Uff58Record> read_uff58(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UffError(path.string(), 0, "cannot open the file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return parse_uff58(s.str(), path.string());
+}
+
+namespace {
+
+void check_text(const std::string& s, std::size_t width, int record, const char* what) {
+  if (s.size() > width || s.find('\n') != std::string::npos) {
+    throw std::invalid_argument("UFF 58 record " + std::to_string(record) + ": " + what + " '" + s +
+                                "' is longer than " + std::to_string(width) +
+                                " characters or spans lines");
+  }
+}
+
+std::string printf_string(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string printf_string(const char* format, ...) {
+  char buffer[256];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buffer, sizeof buffer, format, args);
+  va_end(args);
+  return buffer;
+}
+
+std::string axis_line(const UffAxis& a, int record, const char* what) {
+  check_text(a.label, 20, record, what);
+  check_text(a.unit, 20, record, what);
+  return printf_string("%10d%5d%5d%5d %-20s %-20s\n", a.data_type, a.length_exponent,
+                       a.force_exponent, a.temperature_exponent, a.label.c_str(), a.unit.c_str());
+}
+
+}  // namespace
+
+std::string format_uff58(const std::vector<Uff58Record>& records) {
+  std::string out;
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const Uff58Record& r = records[k];
+    const int id = static_cast<int>(k);
+    const std::size_t n = r.x.size();
+    if (r.y.size() != n) {
+      throw std::invalid_argument("UFF 58 record " + std::to_string(id) + ": " + std::to_string(n) +
+                                  " abscissae but " + std::to_string(r.y.size()) + " ordinates");
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!std::isfinite(r.x[i]) || !std::isfinite(r.y[i].real()) ||
+          !std::isfinite(r.y[i].imag())) {
+        throw std::invalid_argument("UFF 58 record " + std::to_string(id) + ": point " +
+                                    std::to_string(i) + " is not finite");
+      }
+    }
+    double x_min = n ? r.x.front() : 0.0, dx = 0.0;
+    if (r.even && n > 1) {
+      dx = (r.x.back() - r.x.front()) / static_cast<double>(n - 1);
+      const double span = std::abs(r.x.back() - r.x.front());
+      for (std::size_t i = 0; i < n; ++i) {
+        if (std::abs(r.x[i] - (x_min + i * dx)) > 1e-9 * span) {
+          throw std::invalid_argument("UFF 58 record " + std::to_string(id) +
+                                      ": abscissa is not evenly spaced at point " +
+                                      std::to_string(i) + " (write it as uneven)");
+        }
+      }
+    }
+    out += "    -1\n    58\n";
+    for (int i = 0; i < 5; ++i) {
+      check_text(r.id_lines[i], 80, id, "ID line");
+      out += (r.id_lines[i].empty() ? std::string("NONE") : r.id_lines[i]) + "\n";
+    }
+    check_text(r.response_entity, 10, id, "response entity");
+    check_text(r.reference_entity, 10, id, "reference entity");
+    out += printf_string("%5d%10d%5d%10d %-10s%10d%4d %-10s%10d%4d\n", r.function_type,
+                         r.function_id, r.version, r.load_case, r.response_entity.c_str(),
+                         r.response_node, r.response_direction, r.reference_entity.c_str(),
+                         r.reference_node, r.reference_direction);
+    out += printf_string("%10d%10zu%10d%13.5E%13.5E%13.5E\n", static_cast<int>(r.ordinate_type), n,
+                         r.even ? 1 : 0, r.even ? x_min : 0.0, r.even ? dx : 0.0, r.z_value);
+    out += axis_line(r.abscissa, id, "abscissa axis");
+    out += axis_line(r.ordinate, id, "ordinate axis");
+    out += axis_line(r.denominator, id, "denominator axis");
+    out += axis_line(r.z_axis, id, "z axis");
+    const bool complex = r.ordinate_type == UffOrdinate::complex_single ||
+                         r.ordinate_type == UffOrdinate::complex_double;
+    const bool dbl = r.ordinate_type == UffOrdinate::real_double ||
+                     r.ordinate_type == UffOrdinate::complex_double;
+    // The numbers in file order with their formats; lines break after a fixed count.
+    std::vector<std::pair<double, bool>> values;  // (value, double precision field)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!r.even) values.emplace_back(r.x[i], false);
+      values.emplace_back(r.y[i].real(), dbl);
+      if (complex) values.emplace_back(r.y[i].imag(), dbl);
+    }
+    const std::size_t per_line = !dbl ? 6 : (r.even ? 4 : (complex ? 3 : 4));
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      out += values[i].second ? printf_string("%20.12E", values[i].first)
+                              : printf_string("%13.5E", values[i].first);
+      if ((i + 1) % per_line == 0 || i + 1 == values.size()) out += "\n";
+    }
+    out += "    -1\n";
+  }
+  return out;
+}
+
+void write_uff58(const std::filesystem::path& path, const std::vector<Uff58Record>& records) {
+  write_file_atomically(path, format_uff58(records));
+}
+
+}  // namespace mowersim::io
