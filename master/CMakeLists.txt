@@ -19,5 +19,5 @@ add_subdirectory(system)
 add_subdirectory(coupling)
 
 # FRF foundations (docs/frf.md): UFF dataset 58 files and the analytic FRF of the descriptor.
-add_library(mowersim_frf STATIC io/uff58.cpp analysis/frf.cpp)
+add_library(mowersim_frf STATIC io/uff58.cpp analysis/frf.cpp analysis/h1.cpp)
 target_link_libraries(mowersim_frf PUBLIC mowersim_analysis mowersim_coupling)
