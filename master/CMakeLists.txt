@@ -21,3 +21,8 @@ add_subdirectory(coupling)
 # FRF foundations (docs/frf.md): UFF dataset 58 files and the analytic FRF of the descriptor.
 add_library(mowersim_frf STATIC io/uff58.cpp analysis/frf.cpp analysis/h1.cpp)
 target_link_libraries(mowersim_frf PUBLIC mowersim_analysis mowersim_coupling)
+
+# The `frf` command (master/cli/frf_command.hpp): registered by main.cpp through
+# add_frf_command; built as a library so its tests need no main.
+add_library(mowersim_frf_cli STATIC cli/frf_command.cpp)
+target_link_libraries(mowersim_frf_cli PUBLIC mowersim_frf mowersim_system CLI11::CLI11)

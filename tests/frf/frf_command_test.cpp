@@ -1,0 +1,125 @@
+// `mowersim frf` end to end on a single-degree-of-freedom system: a RigidBody FMU on a bushing
+// to the ground, read from an .ssd; the UFF file it writes holds the closed-form receptance.
+#include "master/cli/frf_command.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "master/io/uff58.hpp"
+
+namespace mowersim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Complex = std::complex<double>;
+
+// 20 kg on 78.96 kN/m vertically: fn = 10 Hz exactly; 3 % damping.
+constexpr double kMass = 20.0, kZeta = 0.03;
+const double kK = kMass * std::pow(2 * std::numbers::pi * 10.0, 2);
+const double kC = 2 * kZeta * std::sqrt(kK * kMass);
+
+fs::path write_system(const fs::path& dir) {
+  fs::create_directories(dir);
+  std::ostringstream s;
+  s.precision(17);
+  s << R"(<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+    xmlns:mech="urn:mowersim:mechanics:1" version="1.0" name="sdof">
+  <ssd:System name="sdof">
+    <ssd:Elements>
+      <ssd:Component name="body" source=")"
+    << MOWERSIM_FMU_DIR << R"(/RigidBody.fmu">
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+          <ssv:ParameterSet version="1.0" name="body"><ssv:Parameters>
+            <ssv:Parameter name="mass"><ssv:Real value=")"
+    << kMass << R"(" unit="kg"/></ssv:Parameter>
+            <ssv:Parameter name="cog_z"><ssv:Real value="0.5" unit="m"/></ssv:Parameter>
+            <ssv:Parameter name="p1_z"><ssv:Real value="0.5" unit="m"/></ssv:Parameter>
+          </ssv:Parameters></ssv:ParameterSet>
+        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Annotations>
+      <ssc:Annotation type="org.mowersim.mechanics">
+        <mech:Mechanics gravity="true">
+          <mech:Joint name="mount" type="bushing" a="body.p1" b="ground">
+            <mech:Stiffness diagonal=")"
+    << kK << " " << kK << " " << kK << R"( 1000 1000 1000"/>
+            <mech:Damping diagonal=")"
+    << kC << " " << kC << " " << kC << R"( 1 1 1"/>
+          </mech:Joint>
+          <mech:Probe name="P1" at="body.p1" direction="0 0 1"/>
+          <mech:Probe name="P2" at="body.p1" direction="1 0 0"/>
+        </mech:Mechanics>
+      </ssc:Annotation>
+    </ssd:Annotations>
+  </ssd:System>
+</ssd:SystemStructureDescription>
+)";
+  const fs::path ssd = dir / "sdof.ssd";
+  std::ofstream(ssd) << s.str();
+  return ssd;
+}
+
+void run(const std::vector<std::string>& args) {
+  CLI::App app;
+  add_frf_command(app);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  app.parse(reversed);
+}
+
+TEST(FrfCommand, SingleDofReceptanceInTheUffFileIsTheClosedFormWithPeakOneOverTwoZetaK) {
+  const fs::path dir = fs::temp_directory_path() / "mowersim_frf_command_test";
+  fs::remove_all(dir);
+  const fs::path ssd = write_system(dir);
+  run({"frf", ssd.string(), "--input", "P1", "--outputs", "P1", "--fmin", "1", "--fmax", "50",
+       "--resolution", "0.05", "--quantity", "receptance", "--out", (dir / "out").string()});
+  const std::vector<io::Uff58Record> r = io::read_uff58(dir / "out" / "frf.uff");
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].function_type, 4);
+  EXPECT_EQ(r[0].response_entity, "P1");
+  EXPECT_EQ(r[0].response_direction, 3);
+  EXPECT_EQ(r[0].reference_direction, 3);
+  EXPECT_EQ(r[0].ordinate.data_type, 8);      // displacement
+  EXPECT_EQ(r[0].denominator.data_type, 13);  // excitation force
+  ASSERT_EQ(r[0].x.size(), 981u);
+  // 13 significant digits in the file (E20.12); the LU itself is good to ~1e-13.
+  constexpr double kTolerance = 1e-11;
+  for (std::size_t i = 0; i < r[0].x.size(); ++i) {
+    const double f = 1.0 + 0.05 * i;
+    ASSERT_NEAR(r[0].x[i], f, 1e-12);
+    const double w = 2 * std::numbers::pi * f;
+    const Complex h = 1.0 / Complex(kK - kMass * w * w, kC * w);
+    EXPECT_NEAR(std::abs(r[0].y[i] - h), 0.0, kTolerance * std::abs(h)) << f << " Hz";
+  }
+  const Complex peak = r[0].y[180];  // 10 Hz
+  EXPECT_NEAR(std::abs(peak), 1.0 / (2 * kZeta * kK), kTolerance / (2 * kZeta * kK));
+  EXPECT_NEAR(std::arg(peak) * 180 / std::numbers::pi, -90.0, 1e-6);
+  EXPECT_TRUE(fs::exists(dir / "out" / "frf.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "frf.svg"));
+}
+
+TEST(FrfCommand, UnknownProbeIsNamedAndNothingIsWritten) {
+  const fs::path dir = fs::temp_directory_path() / "mowersim_frf_command_error_test";
+  fs::remove_all(dir);
+  const fs::path ssd = write_system(dir);
+  try {
+    run({"frf", ssd.string(), "--input", "P7", "--out", (dir / "out").string()});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("--input P7: "));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("has no probe of that name (probes: P1, P2)"));
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+}  // namespace
+}  // namespace mowersim::cli
