@@ -9,3 +9,10 @@ target_link_libraries(fmu_bench PRIVATE mowersim_import mowersim_beam Eigen3::Ei
 target_include_directories(fmu_bench PRIVATE ${SPECTRA_INCLUDE_DIR})
 target_compile_definitions(fmu_bench PRIVATE MOWERSIM_FMU_DIR="${MOWERSIM_FMU_DIR}")
 add_dependencies(fmu_bench TimoshenkoBeam_fmu CraigBamptonPlate_fmu)
+
+# The analytic FRF on a system (docs/frf.md).
+add_executable(frf_bench frf_bench.cpp)
+target_link_libraries(frf_bench PRIVATE mowersim_frf mowersim_system)
+foreach(n ${MOWERSIM_FMU_NAMES})
+  add_dependencies(frf_bench ${n}_fmu)
+endforeach()

@@ -1,0 +1,64 @@
+// Timing of the analytic FRF (docs/frf.md): a system (.ssd) at its static equilibrium,
+// linearized, then H(jw) = C (jw E - A)^-1 B of every probe to one probe's force at N lines
+// between 0.05 and 50 Hz, repeated; wall time per call and peak resident memory from getrusage.
+//   frf_bench SYSTEM.ssd [INPUT_PROBE=P2] [LINES=1000] [REPEATS=5]
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "master/analysis/frf.hpp"
+#include "master/coupling/fmu_subsystem.hpp"
+#include "master/coupling/statics.hpp"
+#include "master/system/ssd_reader.hpp"
+
+int main(int argc, char** argv) {
+  using namespace mowersim;
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: frf_bench SYSTEM.ssd [INPUT_PROBE] [LINES] [REPEATS]\n");
+    return 2;
+  }
+  const std::string input = argc > 2 ? argv[2] : "P2";
+  const int lines = argc > 3 ? std::stoi(argv[3]) : 1000;
+  const int repeats = argc > 4 ? std::stoi(argv[4]) : 5;
+  try {
+    const system::SystemSpec spec = system::read_ssd(argv[1]);
+    std::vector<std::unique_ptr<coupling::Subsystem>> subs;
+    for (const auto& c : spec.components) {
+      subs.push_back(std::make_unique<coupling::FmuSubsystem>(c, spec.gravity));
+    }
+    coupling::Assembly a(std::move(subs), spec.joints, spec.probes);
+    const auto eq = coupling::solve_static_equilibrium(a, a.start_states());
+    coupling::Descriptor d = coupling::linearize(a, 0.0, eq.x, eq.lambda);
+    int column = -1;
+    for (std::size_t i = 0; i < a.probe_names().size(); ++i)
+      if (a.probe_names()[i] == input) column = static_cast<int>(i);
+    if (column < 0) throw std::runtime_error("no probe " + input);
+    d.b = coupling::SparseMatrix(d.b.col(column));
+    const std::vector<double> f = analysis::frequency_lines(0.05, 50.0, lines);
+    double best = 1e300, total = 0.0;
+    for (int r = 0; r < repeats; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const analysis::FrfSet s = analysis::analytic_frf(d, f, analysis::FrfQuantity::mobility);
+      const double dt =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      best = std::min(best, dt);
+      total += dt;
+      if (s.h.size() != f.size()) return 1;
+    }
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    std::printf("%s: descriptor %lld unknowns (%d states, %d multipliers), A %lld non-zeros\n",
+                argv[1], static_cast<long long>(d.a.rows()), d.num_states, d.num_multipliers,
+                static_cast<long long>(d.a.nonZeros()));
+    std::printf(
+        "analytic FRF, %d lines x %zu outputs x 1 input: best %.4f s, mean %.4f s over %d\n", lines,
+        d.output_names.size(), best, total / repeats, repeats);
+    std::printf("peak resident memory: %.1f MB\n", static_cast<double>(u.ru_maxrss) / 1024.0);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "frf_bench: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
