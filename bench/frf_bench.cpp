@@ -1,7 +1,8 @@
 // Timing of the analytic FRF (docs/frf.md): a system (.ssd) at its static equilibrium,
 // linearized, then H(jw) = C (jw E - A)^-1 B of every probe to one probe's force at N lines
 // between 0.05 and 50 Hz, repeated; wall time per call and peak resident memory from getrusage.
-//   frf_bench SYSTEM.ssd [INPUT_PROBE=P2] [LINES=1000] [REPEATS=5]
+//   frf_bench SYSTEM.ssd [INPUT_PROBE=P2] [LINES=1000] [REPEATS=5] [SOLVER=hessenberg|sparse_lu]
+// (the hessenberg time includes its one-time reduction).
 #include <sys/resource.h>
 
 #include <chrono>
@@ -22,6 +23,9 @@ int main(int argc, char** argv) {
   const std::string input = argc > 2 ? argv[2] : "P2";
   const int lines = argc > 3 ? std::stoi(argv[3]) : 1000;
   const int repeats = argc > 4 ? std::stoi(argv[4]) : 5;
+  const std::string solver_name = argc > 5 ? argv[5] : "hessenberg";
+  const analysis::FrfSolver solver =
+      solver_name == "sparse_lu" ? analysis::FrfSolver::sparse_lu : analysis::FrfSolver::hessenberg;
   try {
     const system::SystemSpec spec = system::read_ssd(argv[1]);
     std::vector<std::unique_ptr<coupling::Subsystem>> subs;
@@ -40,7 +44,8 @@ int main(int argc, char** argv) {
     double best = 1e300, total = 0.0;
     for (int r = 0; r < repeats; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
-      const analysis::FrfSet s = analysis::analytic_frf(d, f, analysis::FrfQuantity::mobility);
+      const analysis::FrfSet s =
+          analysis::analytic_frf(d, f, analysis::FrfQuantity::mobility, solver);
       const double dt =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       best = std::min(best, dt);
@@ -53,8 +58,8 @@ int main(int argc, char** argv) {
                 argv[1], static_cast<long long>(d.a.rows()), d.num_states, d.num_multipliers,
                 static_cast<long long>(d.a.nonZeros()));
     std::printf(
-        "analytic FRF, %d lines x %zu outputs x 1 input: best %.4f s, mean %.4f s over %d\n", lines,
-        d.output_names.size(), best, total / repeats, repeats);
+        "analytic FRF (%s), %d lines x %zu outputs x 1 input: best %.4f s, mean %.4f s over %d\n",
+        solver_name.c_str(), lines, d.output_names.size(), best, total / repeats, repeats);
     std::printf("peak resident memory: %.1f MB\n", static_cast<double>(u.ru_maxrss) / 1024.0);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "frf_bench: error: %s\n", e.what());

@@ -1,5 +1,6 @@
 #include "master/analysis/frf.hpp"
 
+#include <Eigen/Dense>
 #include <Eigen/SparseLU>
 #include <cmath>
 #include <sstream>
@@ -64,8 +65,115 @@ std::vector<double> frequency_lines(double f_min_hz, double f_max_hz, int count)
   return f;
 }
 
+namespace {
+
+void scale(Eigen::MatrixXcd& h, FrfQuantity quantity, double w) {
+  switch (quantity) {
+    case FrfQuantity::receptance:
+      break;
+    case FrfQuantity::mobility:
+      h *= Complex(0.0, w);
+      break;
+    case FrfQuantity::accelerance:
+      h *= -w * w;
+      break;
+  }
+}
+
+[[noreturn]] void singular_at(double f, const std::string& why) {
+  std::ostringstream s;
+  s << "analytic FRF: jw E - A is singular at " << f << " Hz (" << why
+    << "): an undamped mode or, at 0 Hz, a rigid-body mode";
+  throw std::runtime_error(s.str());
+}
+
+using RowMajorComplex = Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Solves (s I - H) Z = R in place (R becomes Z) for upper Hessenberg H: Gaussian elimination
+// with partial pivoting between the two rows that can hold column k's entries (row k and k+1),
+// which keeps the Hessenberg form; O(r^2) per line. `m` is workspace.
+void hessenberg_solve(const RowMajorComplex& minus_h, double tiny, Complex s, double f,
+                      RowMajorComplex& m, RowMajorComplex& r) {
+  const Eigen::Index n = minus_h.rows();
+  m = minus_h;  // contiguous copy of -H
+  m.diagonal().array() += s;
+  for (Eigen::Index k = 0; k + 1 < n; ++k) {
+    if (std::abs(m(k + 1, k)) > std::abs(m(k, k))) {
+      m.row(k).tail(n - k).swap(m.row(k + 1).tail(n - k));
+      r.row(k).swap(r.row(k + 1));
+    }
+    if (std::abs(m(k, k)) <= tiny) singular_at(f, "zero pivot in the Hessenberg elimination");
+    const Complex l = m(k + 1, k) / m(k, k);
+    if (l != Complex(0.0)) {
+      m.row(k + 1).tail(n - k - 1) -= l * m.row(k).tail(n - k - 1);
+      r.row(k + 1) -= l * r.row(k);
+    }
+    m(k + 1, k) = 0.0;
+  }
+  if (n > 0 && std::abs(m(n - 1, n - 1)) <= tiny) {
+    singular_at(f, "zero pivot in the Hessenberg elimination");
+  }
+  m.triangularView<Eigen::Upper>().solveInPlace(r);
+}
+
+FrfSet hessenberg_frf(const coupling::Descriptor& d, FrfSet out) {
+  const int n = d.num_states, m = d.num_multipliers;
+  const Eigen::MatrixXd az = Eigen::MatrixXd(d.a);
+  const Eigen::MatrixXd ax = az.topLeftCorner(n, n), w = az.topRightCorner(n, m);
+  const Eigen::MatrixXd dp = az.bottomLeftCorner(m, n);
+  const Eigen::MatrixXd bx = Eigen::MatrixXd(d.b).topRows(n);
+  const Eigen::MatrixXd cx = Eigen::MatrixXd(d.c).leftCols(n);
+  Eigen::MatrixXd basis = Eigen::MatrixXd::Identity(n, n);
+  Eigen::MatrixXd a_red = ax, b_red = bx;  // P A_x and P B_x before the projection on N
+  if (m > 0) {
+    if ((dp * w).cwiseAbs().maxCoeff() > 1e-9 * az.norm()) {
+      throw std::runtime_error(
+          "analytic FRF (hessenberg): the multipliers act on the position "
+          "constraints directly (Dp W != 0); use the sparse_lu solver");
+    }
+    const Eigen::MatrixXd dv = dp * ax;  // velocity constraints d/dt (Dp x)
+    Eigen::MatrixXd dd(2 * m, n);
+    dd << dp, dv;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(dd, Eigen::ComputeFullV);
+    const auto& sv = svd.singularValues();
+    int rank = 0;
+    for (int i = 0; i < sv.size(); ++i)
+      if (sv[i] > 1e-10 * sv[0]) ++rank;
+    basis = svd.matrixV().rightCols(n - rank);
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(dv * w);
+    if (!lu.isInvertible()) {
+      throw std::runtime_error(
+          "analytic FRF (hessenberg): the constraint forces are singular "
+          "(Dv W)");
+    }
+    // Dv x' = 0 with x' = A_x x + W lambda + B_x u: lambda = -(Dv W)^-1 Dv (A_x x + B_x u).
+    a_red = ax - w * lu.solve(dv * ax);
+    b_red = bx - w * lu.solve(dv * bx);
+  }
+  const Eigen::MatrixXd ar = basis.transpose() * a_red * basis;
+  Eigen::HessenbergDecomposition<Eigen::MatrixXd> hd(ar);
+  const RowMajorComplex minus_h = (-Eigen::MatrixXd(hd.matrixH())).cast<Complex>();
+  const Eigen::MatrixXd q = hd.matrixQ();
+  const Eigen::MatrixXcd b_h = (q.transpose() * basis.transpose() * b_red).cast<Complex>();
+  const Eigen::MatrixXcd c_h = (cx * basis * q).cast<Complex>();
+  // A pivot below 1e-14 of the largest entry of H (or of 1) counts as zero: singular line.
+  const double tiny = 1e-14 * std::max(1.0, minus_h.cwiseAbs().maxCoeff());
+  RowMajorComplex work, z;
+  for (double f : out.frequency_hz) {
+    const double om = 2.0 * M_PI * f;
+    z = b_h;
+    hessenberg_solve(minus_h, tiny, Complex(0.0, om), f, work, z);
+    Eigen::MatrixXcd h = c_h * z;
+    scale(h, out.quantity, om);
+    out.h.push_back(std::move(h));
+  }
+  return out;
+}
+
+}  // namespace
+
 FrfSet analytic_frf(const coupling::Descriptor& d, const std::vector<double>& frequency_hz,
-                    FrfQuantity quantity) {
+                    FrfQuantity quantity, FrfSolver solver) {
   const Eigen::Index n = d.a.rows();
   if (d.a.cols() != n || d.e.rows() != n || d.e.cols() != n || d.b.rows() != n || d.c.cols() != n) {
     std::ostringstream s;
@@ -85,6 +193,7 @@ FrfSet analytic_frf(const coupling::Descriptor& d, const std::vector<double>& fr
   out.frequency_hz = frequency_hz;
   out.input_names = d.input_names;
   out.output_names = d.output_names;
+  if (solver == FrfSolver::hessenberg) return hessenberg_frf(d, std::move(out));
   // E and A on the union pattern of both (explicit zeros kept), so that the values of
   // jw E - A can be written straight into one matrix whose pattern never changes.
   const ComplexSparse e = d.e.cast<Complex>(), a = d.a.cast<Complex>();

@@ -18,6 +18,16 @@ namespace mowersim::analysis {
 
 enum class FrfQuantity { receptance, mobility, accelerance };
 
+// How each line is solved.
+// sparse_lu: jw E - A of the whole descriptor (multipliers included), Eigen SparseLU, pattern
+//   analysed once, one factorization per line. Exact, simple; its cost per line is that of the
+//   factorization, which is dense when a component's mass matrix is (the beam's M^-1 K).
+// hessenberg: once, the constrained ODE on the null space N of [Dp; Dv] (as compute_modes builds
+//   it: x' = P A_x x + P B_x u, P = I - W (Dv W)^-1 Dv, Dp W = 0 required), reduced to upper
+//   Hessenberg form A_N = Q H Q^T (Laub 1981); then per line one O(r^2) elimination of
+//   (jw I - H) with adjacent-row pivoting. Needs a mechanical descriptor (throws otherwise).
+enum class FrfSolver { sparse_lu, hessenberg };
+
 // "receptance", "mobility", "accelerance"; throws std::invalid_argument naming the text.
 FrfQuantity frf_quantity(const std::string& text);
 std::string to_string(FrfQuantity q);
@@ -43,6 +53,7 @@ std::vector<double> frequency_lines(double f_min_hz, double f_max_hz, int count)
 // std::runtime_error naming the frequency if jw E - A is singular there (a line on an undamped
 // pole, or w = 0 with a rigid-body mode).
 FrfSet analytic_frf(const coupling::Descriptor& d, const std::vector<double>& frequency_hz,
-                    FrfQuantity quantity = FrfQuantity::receptance);
+                    FrfQuantity quantity = FrfQuantity::receptance,
+                    FrfSolver solver = FrfSolver::sparse_lu);
 
 }  // namespace mowersim::analysis

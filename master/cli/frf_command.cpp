@@ -161,7 +161,9 @@ int run_frf(const FrfOptions& o) {
   d.b = coupling::SparseMatrix(d.b.col(input));
   d.input_names = {d.input_names[input]};
   const auto start = std::chrono::steady_clock::now();
-  const analysis::FrfSet frf = analytic_frf(d, lines, quantity);
+  const analysis::FrfSolver solver =
+      o.solver == "sparse_lu" ? analysis::FrfSolver::sparse_lu : analysis::FrfSolver::hessenberg;
+  const analysis::FrfSet frf = analytic_frf(d, lines, quantity, solver);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -240,6 +242,11 @@ void add_frf_command(CLI::App& app) {
   cmd->add_option("--resolution", o->resolution_hz, "Line spacing, Hz")->capture_default_str();
   cmd->add_option("--method", o->method, "analytic: C (jw E - A)^-1 B of the linearized system")
       ->check(CLI::IsMember({"analytic"}))
+      ->capture_default_str();
+  cmd->add_option(
+         "--solver", o->solver,
+         "hessenberg (one reduction, O(n^2) per line) or sparse_lu (one sparse LU per line)")
+      ->check(CLI::IsMember({"hessenberg", "sparse_lu"}))
       ->capture_default_str();
   cmd->add_option("--quantity", o->quantity, "receptance, mobility or accelerance")
       ->check(CLI::IsMember({"receptance", "mobility", "accelerance"}))

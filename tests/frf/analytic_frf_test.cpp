@@ -67,6 +67,12 @@ coupling::Descriptor linearized(Assembly& a, double tire_z_guess) {
   return coupling::linearize(a, 0.0, eq.x, eq.lambda);
 }
 
+// Both solvers must give the closed forms.
+constexpr FrfSolver kSolvers[] = {FrfSolver::sparse_lu, FrfSolver::hessenberg};
+const char* solver_name(FrfSolver s) {
+  return s == FrfSolver::sparse_lu ? "sparse_lu" : "hessenberg";
+}
+
 // The LU of a few dozen unknowns loses a few digits at most: 1e-10 relative to |H|.
 constexpr double kRelative = 1e-10;
 
@@ -78,29 +84,32 @@ TEST(AnalyticFrf, TireOnTheGroundIsTheSingleDofClosedFormWithPeakOneOverTwoZetaK
   const double fn = std::sqrt(kK1 / kM1) / (2 * std::numbers::pi);
   std::vector<double> lines = frequency_lines(1.0, 50.0, 197);
   lines.push_back(fn);
-  const FrfSet r = analytic_frf(d, lines, FrfQuantity::receptance);
-  const FrfSet v = analytic_frf(d, lines, FrfQuantity::mobility);
-  const FrfSet acc = analytic_frf(d, lines, FrfQuantity::accelerance);
-  ASSERT_EQ(r.h.size(), lines.size());
-  EXPECT_EQ(r.input_names, (std::vector<std::string>{"P1.force"}));
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const double w = 2 * std::numbers::pi * lines[i];
-    const Complex h = 1.0 / Complex(kK1 - kM1 * w * w, kC1 * w);
-    ASSERT_EQ(r.h[i].rows(), 1);
-    EXPECT_NEAR(std::abs(r.h[i](0, 0) - h), 0.0, kRelative * std::abs(h)) << lines[i];
-    EXPECT_NEAR(std::abs(v.h[i](0, 0) - Complex(0, w) * h), 0.0, kRelative * w * std::abs(h));
-    EXPECT_NEAR(std::abs(acc.h[i](0, 0) + w * w * h), 0.0, kRelative * w * w * std::abs(h));
+  for (const FrfSolver solver : kSolvers) {
+    SCOPED_TRACE(solver_name(solver));
+    const FrfSet r = analytic_frf(d, lines, FrfQuantity::receptance, solver);
+    const FrfSet v = analytic_frf(d, lines, FrfQuantity::mobility, solver);
+    const FrfSet acc = analytic_frf(d, lines, FrfQuantity::accelerance, solver);
+    ASSERT_EQ(r.h.size(), lines.size());
+    EXPECT_EQ(r.input_names, (std::vector<std::string>{"P1.force"}));
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const double w = 2 * std::numbers::pi * lines[i];
+      const Complex h = 1.0 / Complex(kK1 - kM1 * w * w, kC1 * w);
+      ASSERT_EQ(r.h[i].rows(), 1);
+      EXPECT_NEAR(std::abs(r.h[i](0, 0) - h), 0.0, kRelative * std::abs(h)) << lines[i];
+      EXPECT_NEAR(std::abs(v.h[i](0, 0) - Complex(0, w) * h), 0.0, kRelative * w * std::abs(h));
+      EXPECT_NEAR(std::abs(acc.h[i](0, 0) + w * w * h), 0.0, kRelative * w * w * std::abs(h));
+    }
+    // At resonance: |H| = 1 / (c wn) = 1 / (2 zeta k), phase -90 degrees.
+    const Complex peak = r.h.back()(0, 0);
+    EXPECT_NEAR(std::abs(peak), 1.0 / (2 * kZeta * kK1), kRelative / (2 * kZeta * kK1));
+    EXPECT_NEAR(std::arg(peak) * 180 / std::numbers::pi, -90.0, 1e-8);
+    // And it is the largest receptance of the sweep's lines (the maximum of |H| of a 10 % damped
+    // oscillator is at wn sqrt(1 - 2 zeta^2), 1 % below: within a 0.25 Hz line of fn).
+    double largest = 0.0;
+    for (std::size_t i = 0; i + 1 < lines.size(); ++i)
+      largest = std::max(largest, std::abs(r.h[i](0, 0)));
+    EXPECT_LT(largest, std::abs(peak) * 1.006);
   }
-  // At resonance: |H| = 1 / (c wn) = 1 / (2 zeta k), phase -90 degrees.
-  const Complex peak = r.h.back()(0, 0);
-  EXPECT_NEAR(std::abs(peak), 1.0 / (2 * kZeta * kK1), kRelative / (2 * kZeta * kK1));
-  EXPECT_NEAR(std::arg(peak) * 180 / std::numbers::pi, -90.0, 1e-8);
-  // And it is the largest receptance of the sweep's lines (the maximum of |H| of a 10 % damped
-  // oscillator is at wn sqrt(1 - 2 zeta^2), 1 % below: within a 0.25 Hz line of fn).
-  double largest = 0.0;
-  for (std::size_t i = 0; i + 1 < lines.size(); ++i)
-    largest = std::max(largest, std::abs(r.h[i](0, 0)));
-  EXPECT_LT(largest, std::abs(peak) * 1.006);
 }
 
 TEST(AnalyticFrf, BodyOnABushingOnATireIsTheInverseTwoDofDynamicStiffness) {
@@ -124,17 +133,20 @@ TEST(AnalyticFrf, BodyOnABushingOnATireIsTheInverseTwoDofDynamicStiffness) {
   Assembly a(std::move(subs), {bushing}, {probe("P1", "tire", "hub"), probe("P2", "body", "p1")});
   const coupling::Descriptor d = linearized(a, -(kM1 + kM2) * 9.80665 / kK1);
   const std::vector<double> lines = frequency_lines(0.5, 50.0, 100);
-  const FrfSet r = analytic_frf(d, lines);
-  ASSERT_EQ(r.h.front().rows(), 2);
-  ASSERT_EQ(r.h.front().cols(), 2);
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const double w = 2 * std::numbers::pi * lines[i];
-    const Complex jw(0.0, w);
-    Eigen::Matrix2cd z;
-    z << kK1 + kK2 - kM1 * w * w + jw * (kC1 + kC2), -(kK2 + jw * kC2), -(kK2 + jw * kC2),
-        kK2 - kM2 * w * w + jw * kC2;
-    const Eigen::Matrix2cd h = z.inverse();
-    EXPECT_LT((r.h[i] - h).norm(), kRelative * h.norm()) << lines[i] << " Hz";
+  for (const FrfSolver solver : kSolvers) {
+    SCOPED_TRACE(solver_name(solver));
+    const FrfSet r = analytic_frf(d, lines, FrfQuantity::receptance, solver);
+    ASSERT_EQ(r.h.front().rows(), 2);
+    ASSERT_EQ(r.h.front().cols(), 2);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const double w = 2 * std::numbers::pi * lines[i];
+      const Complex jw(0.0, w);
+      Eigen::Matrix2cd z;
+      z << kK1 + kK2 - kM1 * w * w + jw * (kC1 + kC2), -(kK2 + jw * kC2), -(kK2 + jw * kC2),
+          kK2 - kM2 * w * w + jw * kC2;
+      const Eigen::Matrix2cd h = z.inverse();
+      EXPECT_LT((r.h[i] - h).norm(), kRelative * h.norm()) << lines[i] << " Hz";
+    }
   }
 }
 
@@ -160,11 +172,14 @@ TEST(AnalyticFrf, ShakerArmatureOnAStingerAddsItsMassStiffnessAndDampingAtTheDri
   // holds its weight, and the shaker's spring is pulled by the same static sag.
   const coupling::Descriptor d = linearized(a, -kM1 * 9.80665 / (kK1 + kKa));
   const std::vector<double> lines = frequency_lines(1.0, 50.0, 50);
-  const FrfSet r = analytic_frf(d, lines);
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const double w = 2 * std::numbers::pi * lines[i];
-    const Complex h = 1.0 / Complex(kK1 + kKa - (kM1 + kMa) * w * w, (kC1 + kCa) * w);
-    EXPECT_NEAR(std::abs(r.h[i](0, 0) - h), 0.0, kRelative * std::abs(h)) << lines[i];
+  for (const FrfSolver solver : kSolvers) {
+    SCOPED_TRACE(solver_name(solver));
+    const FrfSet r = analytic_frf(d, lines, FrfQuantity::receptance, solver);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const double w = 2 * std::numbers::pi * lines[i];
+      const Complex h = 1.0 / Complex(kK1 + kKa - (kM1 + kMa) * w * w, (kC1 + kCa) * w);
+      EXPECT_NEAR(std::abs(r.h[i](0, 0) - h), 0.0, kRelative * std::abs(h)) << lines[i];
+    }
   }
 }
 

@@ -81,7 +81,8 @@ TEST(FrfCommand, SingleDofReceptanceInTheUffFileIsTheClosedFormWithPeakOneOverTw
   fs::remove_all(dir);
   const fs::path ssd = write_system(dir);
   run({"frf", ssd.string(), "--input", "P1", "--outputs", "P1", "--fmin", "1", "--fmax", "50",
-       "--resolution", "0.05", "--quantity", "receptance", "--out", (dir / "out").string()});
+       "--resolution", "0.05", "--quantity", "receptance", "--solver", "sparse_lu", "--out",
+       (dir / "out").string()});
   const std::vector<io::Uff58Record> r = io::read_uff58(dir / "out" / "frf.uff");
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].function_type, 4);
