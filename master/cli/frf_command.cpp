@@ -1,3 +1,4 @@
+#include "master/cli/checks.hpp"
 #include "master/cli/frf_command.hpp"
 
 #include <chrono>
@@ -111,6 +112,8 @@ std::string svg(const std::vector<double>& f, const std::vector<std::vector<Comp
 }  // namespace
 
 int run_frf(const FrfOptions& o) {
+  check_input_file(o.ssd, "system file");
+  check_output_folder(o.out);
   if (o.method != "analytic") {
     throw std::runtime_error("--method " + o.method +
                              ": only 'analytic' is available (the sweep method is not built yet)");
@@ -226,13 +229,11 @@ int run_frf(const FrfOptions& o) {
   return 0;
 }
 
-void add_frf_command(CLI::App& app) {
-  auto o = std::make_shared<FrfOptions>();
-  CLI::App* cmd = app.add_subcommand(
+void add_frf_command(CLI::App& app, FrfOptions& options, CLI::App*& cmd) {
+  FrfOptions* o = &options;
+  cmd = app.add_subcommand(
       "frf", "Frequency response functions at the static equilibrium (UFF 58, CSV, plot)");
-  cmd->add_option("system", o->ssd, "System structure file (.ssd)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  cmd->add_option("system", o->ssd, "System structure file (.ssd)")->required();
   cmd->add_option("--input", o->input, "Probe where the force acts (along its direction)")
       ->capture_default_str();
   cmd->add_option("--outputs", o->outputs, "Response probes, comma separated (default: all)")
@@ -252,7 +253,6 @@ void add_frf_command(CLI::App& app) {
       ->check(CLI::IsMember({"receptance", "mobility", "accelerance"}))
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
-  cmd->callback([o]() { run_frf(*o); });
 }
 
 }  // namespace mowersim::cli

@@ -29,8 +29,8 @@ struct FrfOptions {
 // or probe for an unknown probe, a bad band or resolution, a method other than analytic.
 int run_frf(const FrfOptions& options);
 
-// Adds the subcommand `frf` to `app`; when it is given, run_frf runs from its callback with the
-// parsed options (exceptions propagate to the caller of app.parse / CLI11_PARSE).
-void add_frf_command(CLI::App& app);
+// Adds the subcommand `frf` to `app`, its options bound to `options` (main.cpp runs run_frf
+// when it is given: command_line.hpp's command_from).
+void add_frf_command(CLI::App& app, FrfOptions& options, CLI::App*& command);
 
 }  // namespace mowersim::cli

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "master/cli/command_line.hpp"
+#include "master/cli/frf_command.hpp"
 #include "master/cli/modes_command.hpp"
 
 namespace {
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
       add_info_command(app),
       command_from(app, add_modes_command, modes),
       command_from(app, add_calibrate_command, calibrate),
+      command_from(app, add_frf_command, run_frf),
   };
   return run_command_line(app, commands, argc, argv);
 }

@@ -580,6 +580,7 @@ int calibrate(const CalibrateOptions& o) {
     const Eigen::MatrixXd jtj = jac.transpose() * jac;
     const Eigen::VectorXd g = jac.transpose() * r;
     bool improved = false;
+    const double cost_before = cost;
     for (int tries = 0; tries < 8 && !improved; ++tries) {
       Eigen::MatrixXd lhs = jtj;
       lhs.diagonal() += mu * jtj.diagonal().cwiseMax(1e-12);
@@ -605,7 +606,9 @@ int calibrate(const CalibrateOptions& o) {
     history << iterations + 1 << "," << cost;
     for (int j = 0; j < np; ++j) history << "," << std::exp(logp[j]);
     history << "\n";
-    if (!improved || std::sqrt(cost / nt) < 1e-6) break;
+    // Stop when no step helps, when the fit is exact, or when a step gains less than 0.1 % of
+    // the cost (a least-squares minimum with a residual left: the targets are not all reachable).
+    if (!improved || std::sqrt(cost / nt) < 1e-6 || cost > 0.999 * cost_before) break;
   }
   Eigen::VectorXd f1;
   r = evaluate(logp, &f1);

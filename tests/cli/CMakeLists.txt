@@ -124,3 +124,9 @@ cli_expect(NegativeStopTimeIsRefused 2 "--stop-time must be positive"
   simulate ${example} --stop-time -1)
 cli_expect(ToleranceOutOfRangeIsRefused 2 "--rtol must be in \\(0, 1\\), got 2"
   simulate ${example} --stop-time 0.01 --rtol 2 --out ${out}/bad)
+add_test(NAME Cli.CalibrationIsExactAndRepeatable
+  COMMAND ${CMAKE_COMMAND} -DMOWERSIM=$<TARGET_FILE:mowersim> -DSYSTEM=${example}
+          -DTARGETS=${CMAKE_CURRENT_SOURCE_DIR}/heave_pitch_targets.csv -DOUT=${out}/calibration
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/calibration_repeatable.cmake)
+set_tests_properties(Cli.CalibrationIsExactAndRepeatable PROPERTIES
+  PASS_REGULAR_EXPRESSION "calibration repeatable")

@@ -71,9 +71,12 @@ fs::path write_system(const fs::path& dir) {
 
 void run(const std::vector<std::string>& args) {
   CLI::App app;
-  add_frf_command(app);
+  FrfOptions options;
+  CLI::App* command = nullptr;
+  add_frf_command(app, options, command);
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   app.parse(reversed);
+  run_frf(options);
 }
 
 TEST(FrfCommand, SingleDofReceptanceInTheUffFileIsTheClosedFormWithPeakOneOverTwoZetaK) {
