@@ -37,6 +37,19 @@ if(MOWERSIM_TESTS)
   enable_testing()
 endif()
 
+# Beam FMUs with other element counts than the default 48 (built in fmus/, docs/fmus.md). The
+# tests need TimoshenkoBeam6.fmu (tests/coupling/flexible_case_test.cpp), so with the tests on
+# 6 is added to the user's counts: a plain configure builds every FMU its tests open. The cache
+# entry keeps only the user's counts; the normal variable of the same name, seen by fmus/, adds
+# the tests' ones.
+set(MOWERSIM_EXTRA_BEAM_ELEMENTS "" CACHE STRING "Element counts of extra TimoshenkoBeam FMUs")
+set(MOWERSIM_TEST_BEAM_ELEMENTS 6)
+if(MOWERSIM_TESTS)
+  set(beam_elements ${MOWERSIM_EXTRA_BEAM_ELEMENTS} ${MOWERSIM_TEST_BEAM_ELEMENTS})
+  list(REMOVE_DUPLICATES beam_elements)
+  set(MOWERSIM_EXTRA_BEAM_ELEMENTS ${beam_elements})
+endif()
+
 add_subdirectory(components)
 add_subdirectory(fmus)
 add_subdirectory(master)
