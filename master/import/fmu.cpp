@@ -1,10 +1,14 @@
 #include "master/import/fmu.hpp"
 
 #include <dlfcn.h>
+#include <elf.h>
 
 #include <cstdarg>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 
 namespace mowersim::import {
 
@@ -37,6 +41,65 @@ const char* status_name(fmi2Status s) {
   return "unknown status";
 }
 
+// The ELF machine this program runs on; a library for another one cannot be loaded.
+#if defined(__x86_64__)
+constexpr std::uint16_t kHostMachine = EM_X86_64;
+constexpr const char* kHostMachineName = "x86-64";
+#elif defined(__aarch64__)
+constexpr std::uint16_t kHostMachine = EM_AARCH64;
+constexpr const char* kHostMachineName = "AArch64";
+#else
+#error "binaries/linux64 FMUs are loaded on x86-64 and AArch64 only"
+#endif
+
+std::string machine_name(std::uint16_t machine) {
+  switch (machine) {
+    case EM_386: return "i386";
+    case EM_X86_64: return "x86-64";
+    case EM_ARM: return "32-bit ARM";
+    case EM_AARCH64: return "AArch64";
+    case EM_PPC64: return "PowerPC 64";
+    case EM_RISCV: return "RISC-V";
+  }
+  return "machine " + std::to_string(machine);
+}
+
+// Checks the ELF header of `so` (System V ABI, "ELF header") before dlopen: a 64-bit,
+// little-endian shared object for this machine. dlopen would refuse most wrong files too, but
+// with a message that does not say which FMU is at fault, and a file that is not a shared
+// object at all should never reach the dynamic loader. Throws ImportError; `what` starts the
+// message and names the file ("FMU 'x.fmu': cannot load binaries/linux64/x.so: it").
+void check_shared_object(const std::filesystem::path& so, const std::string& what) {
+  Elf64_Ehdr h;
+  std::memset(&h, 0, sizeof h);
+  std::ifstream in(so, std::ios::binary);
+  in.read(reinterpret_cast<char*>(&h), sizeof h);
+  const std::streamsize got = in.gcount();
+  if (got < EI_NIDENT || std::memcmp(h.e_ident, ELFMAG, SELFMAG) != 0) {
+    throw ImportError(what + " is not an ELF shared library");
+  }
+  if (h.e_ident[EI_CLASS] != ELFCLASS64) {
+    throw ImportError(what + " is a " + (h.e_ident[EI_CLASS] == ELFCLASS32 ? "32" : "unknown") +
+                      "-bit ELF file; binaries/linux64 must hold a 64-bit library");
+  }
+  if (got < static_cast<std::streamsize>(sizeof h)) {
+    throw ImportError(what + " is truncated (" + std::to_string(got) +
+                      " bytes, no full ELF header)");
+  }
+  if (h.e_ident[EI_DATA] != ELFDATA2LSB) {
+    throw ImportError(what + " is a big-endian ELF file; this platform (" + kHostMachineName +
+                      ") needs a little-endian one");
+  }
+  if (h.e_machine != kHostMachine) {
+    throw ImportError(what + " is built for " + machine_name(h.e_machine) + ", this platform is " +
+                      kHostMachineName);
+  }
+  if (h.e_type != ET_DYN) {
+    throw ImportError(what + " is an ELF file of type " + std::to_string(h.e_type) +
+                      ", not a shared library (ET_DYN)");
+  }
+}
+
 }  // namespace
 
 Fmu::Fmu(const std::filesystem::path& archive) : archive_(archive), dir_("mowersim-fmu") {
@@ -61,6 +124,8 @@ Fmu::Fmu(const std::filesystem::path& archive) : archive_(archive), dir_("mowers
     throw ImportError("FMU '" + archive.string() + "' has no binary binaries/linux64/" + id +
                       ".so for this platform");
   }
+  check_shared_object(so, "FMU '" + archive.string() + "': cannot load binaries/linux64/" + id +
+                              ".so: it");
   library_ = dlopen(so.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (library_ == nullptr) {
     throw ImportError("FMU '" + archive.string() + "': cannot load binaries/linux64/" + id +
