@@ -1,0 +1,124 @@
+// Whole results or none for a whole run: `mowersim simulate` and `mowersim linearize` on the
+// example system are killed with SIGKILL at seeded random moments; every file then left in the
+// output folder must be byte-identical to the file of a complete run (the runs are
+// deterministic: tests/cli, Cli.TheSameRunTwiceGivesIdenticalFiles) or be a hidden temporary of
+// master/io/atomic_file.hpp, which is never a result. Never a truncated result.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <map>
+#include <random>
+#include <thread>
+
+#include "master/import/temp_dir.hpp"
+#include "master/io/atomic_file.hpp"
+#include "tests/hardening/zip_writer.hpp"
+
+namespace mowersim {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+const std::string kSystem =
+    std::string(MOWERSIM_SOURCE_DIR) + "/vehicles/example/rigid_body_on_tires.ssd";
+
+// Starts `mowersim args... --out out` with its output to /dev/null; returns the child's pid.
+pid_t start(const std::vector<std::string>& args, const fs::path& out) {
+  std::vector<std::string> argv = {MOWERSIM_EXE};
+  argv.insert(argv.end(), args.begin(), args.end());
+  argv.insert(argv.end(), {"--out", out.string()});
+  std::vector<char*> c;
+  for (std::string& a : argv) c.push_back(a.data());
+  c.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    ::execv(c[0], c.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// Every file below `dir`, relative, with its bytes.
+std::map<fs::path, std::string> files_below(const fs::path& dir) {
+  std::map<fs::path, std::string> out;
+  if (!fs::exists(dir)) return out;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) out[fs::relative(e.path(), dir)] = test::read_bytes(e.path());
+  return out;
+}
+
+struct Complete {
+  std::map<fs::path, std::string> files;
+  double seconds = 0;
+};
+
+Complete complete_run(const std::vector<std::string>& args, const fs::path& out) {
+  const auto t0 = Clock::now();
+  const pid_t pid = start(args, out);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the complete run failed";
+  Complete c;
+  c.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  c.files = files_below(out);
+  return c;
+}
+
+void kill_at_random_moments(const std::vector<std::string>& args) {
+  import::TempDir dir("hardening-kill");
+  const Complete ref = complete_run(args, dir.path() / "complete");
+  ASSERT_GE(ref.files.size(), 1u);
+  // Eight kills, uniformly over the last 70 % of the complete run (the first part loads the FMUs
+  // and writes nothing), one seed: the same moments (up to
+  // the machine's load) every time. All into one folder, so that later kills also meet the
+  // whole files of earlier runs and must leave them whole.
+  constexpr int kKills = 8;
+  std::mt19937 random(20261216);
+  std::uniform_real_distribution<double> moment(0.3 * ref.seconds, ref.seconds);
+  const fs::path out = dir.path() / "killed";
+  int killed = 0, results_seen = 0;
+  for (int k = 0; k < kKills; ++k) {
+    const double at = moment(random);
+    const pid_t pid = start(args, out);
+    std::this_thread::sleep_for(std::chrono::duration<double>(at));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    if (WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) {
+      ++killed;
+    } else {
+      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "run " << k << " failed";
+    }
+    for (const auto& [name, bytes] : files_below(out)) {
+      SCOPED_TRACE("kill " + std::to_string(k) + " at " + std::to_string(at) +
+                   " s: " + name.string());
+      if (io::is_atomic_temporary(name)) continue;  // a killed run's temporary, not a result
+      ++results_seen;
+      const auto it = ref.files.find(name);
+      ASSERT_NE(it, ref.files.end()) << "a file the complete run does not write";
+      EXPECT_EQ(bytes.size(), it->second.size()) << "truncated or grown";
+      EXPECT_TRUE(bytes == it->second) << "differs from the complete run's";
+    }
+  }
+  // Most kills must land inside a run, or the test tested nothing.
+  EXPECT_GE(killed, kKills / 2) << "complete run " << ref.seconds << " s";
+  ::testing::Test::RecordProperty("killed", killed);
+  ::testing::Test::RecordProperty("results_seen", results_seen);
+}
+
+TEST(WholeResultsOrNone, SimulateKilledAtRandomMomentsLeavesNoTruncatedFile) {
+  kill_at_random_moments({"simulate", kSystem, "--stop-time", "1", "--coupling", "strong"});
+}
+
+TEST(WholeResultsOrNone, LinearizeKilledAtRandomMomentsLeavesNoTruncatedFile) {
+  kill_at_random_moments({"linearize", kSystem});
+}
+
+}  // namespace
+}  // namespace mowersim
