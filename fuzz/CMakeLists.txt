@@ -1,0 +1,21 @@
+# Fuzzing of every reader of outside data (docs/hardening.md). The feeding code is built in
+# every configuration, since the regression test of the findings uses it; the libFuzzer
+# executables only with MOWERSIM_FUZZ=ON (clang, build-fuzz/, scripts/fuzz).
+set(MOWERSIM_FUZZ_TARGETS model_description ssd ssv archive matrix_market resource CACHE INTERNAL "")
+
+add_library(mowersim_fuzz_feed STATIC feed.cpp)
+target_compile_definitions(mowersim_fuzz_feed PRIVATE MOWERSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(mowersim_fuzz_feed PUBLIC mowersim_system mowersim_import
+  mowersim_plate_resource PkgConfig::LIBZIP)
+
+if(MOWERSIM_FUZZ)
+  set(all)
+  foreach(t ${MOWERSIM_FUZZ_TARGETS})
+    add_executable(fuzz_${t} fuzz_target.cpp)
+    target_compile_definitions(fuzz_${t} PRIVATE MOWERSIM_FUZZ_TARGET="${t}")
+    target_link_libraries(fuzz_${t} PRIVATE mowersim_fuzz_feed)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    list(APPEND all fuzz_${t})
+  endforeach()
+  add_custom_target(fuzz_targets DEPENDS ${all})
+endif()
