@@ -116,8 +116,11 @@ Eigen::SparseMatrix<double> read_matrix_market(const std::string& path) {
   }
   const long long rows = p.parse_index(size[0], "row count");
   const long long cols = p.parse_index(size[1], "column count");
-  // 1e8 rows is far beyond any reduced model; the cap keeps a corrupt size from allocating.
-  constexpr long long kMaxDim = 100'000'000;
+  // A million rows is far beyond any reduced model (the MTR 122 plate has a few hundred). The
+  // cap keeps a corrupt size line from allocating: Eigen stores one index per column, so a
+  // 62-byte file declaring 6e7 columns took 1 GB and 15 s (found by fuzz_matrix_market,
+  // docs/hardening.md).
+  constexpr long long kMaxDim = 1'000'000;
   if (rows < 1 || cols < 1 || rows > kMaxDim || cols > kMaxDim) p.fail("bad matrix dimensions");
   if (symmetric && rows != cols) p.fail("a symmetric matrix must be square");
   long long entries = 0;
@@ -130,7 +133,9 @@ Eigen::SparseMatrix<double> read_matrix_market(const std::string& path) {
   }
 
   std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(static_cast<std::size_t>(std::min<long long>(entries, 50'000'000)) *
+  // Reserve no more than a small file could justify: the declared count is only a claim, and
+  // a 30-byte file claiming 5e7 entries must not reserve 1.6 GB before its first entry.
+  trip.reserve(static_cast<std::size_t>(std::min<long long>(entries, 100'000)) *
                (symmetric ? 2 : 1));
   std::set<std::pair<long long, long long>> seen;
   long long col_a = 0, row_a = 0;  // position for array format (column-major)
