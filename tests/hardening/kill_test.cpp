@@ -74,13 +74,13 @@ void kill_at_random_moments(const std::vector<std::string>& args) {
   import::TempDir dir("hardening-kill");
   const Complete ref = complete_run(args, dir.path() / "complete");
   ASSERT_GE(ref.files.size(), 1u);
-  // Eight kills, uniformly over the last 70 % of the complete run (the first part loads the FMUs
-  // and writes nothing), one seed: the same moments (up to
+  // Eight kills, uniformly over the second half of the complete run (the first loads the FMUs
+  // and computes, writing nothing), one seed: the same moments (up to
   // the machine's load) every time. All into one folder, so that later kills also meet the
   // whole files of earlier runs and must leave them whole.
   constexpr int kKills = 8;
   std::mt19937 random(20261216);
-  std::uniform_real_distribution<double> moment(0.3 * ref.seconds, ref.seconds);
+  std::uniform_real_distribution<double> moment(0.5 * ref.seconds, ref.seconds);
   const fs::path out = dir.path() / "killed";
   int killed = 0, results_seen = 0;
   for (int k = 0; k < kKills; ++k) {
@@ -113,7 +113,7 @@ void kill_at_random_moments(const std::vector<std::string>& args) {
 }
 
 TEST(WholeResultsOrNone, SimulateKilledAtRandomMomentsLeavesNoTruncatedFile) {
-  kill_at_random_moments({"simulate", kSystem, "--stop-time", "1", "--coupling", "strong"});
+  kill_at_random_moments({"simulate", kSystem, "--stop-time", "0.5", "--coupling", "strong"});
 }
 
 TEST(WholeResultsOrNone, LinearizeKilledAtRandomMomentsLeavesNoTruncatedFile) {
