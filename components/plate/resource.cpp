@@ -196,6 +196,10 @@ ReducedResource read_resource(const std::string& dir) {
       const std::size_t upto = std::min<std::size_t>(e.byte, text.size());
       const long line = 1 + std::count(text.begin(), text.begin() + upto, '\n');
       throw ResourceError(where + ":" + std::to_string(line) + ": invalid JSON: " + e.what());
+    } catch (const json::exception& e) {
+      // Not only syntax: a number too large for a double ("1e999") is out_of_range.406, thrown
+      // from the parser (found by fuzz_resource, docs/hardening.md).
+      throw ResourceError(where + ": invalid JSON: " + e.what());
     }
   }
   if (!meta.is_object()) throw ResourceError(where + ": top level must be a JSON object");
