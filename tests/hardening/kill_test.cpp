@@ -74,17 +74,19 @@ void kill_at_random_moments(const std::vector<std::string>& args) {
   import::TempDir dir("hardening-kill");
   const Complete ref = complete_run(args, dir.path() / "complete");
   ASSERT_GE(ref.files.size(), 1u);
-  // Eight kills, uniformly over the second half of the complete run (the first loads the FMUs
-  // and computes, writing nothing), one seed: the same moments (up to
-  // the machine's load) every time. All into one folder, so that later kills also meet the
-  // whole files of earlier runs and must leave them whole.
-  constexpr int kKills = 8;
+  // Eight kills inside runs, at seeded random moments in the second half of a run (the first
+  // loads the FMUs and computes, writing nothing). A run's duration varies with the machine's
+  // load: when a run ends before its kill, the estimate shrinks by a fifth, and at most 24 runs
+  // are started. All into one folder, so that later kills also meet the whole files of earlier
+  // runs and must leave them whole.
+  constexpr int kKills = 8, kMaxRuns = 24;
   std::mt19937 random(20261216);
-  std::uniform_real_distribution<double> moment(0.5 * ref.seconds, ref.seconds);
+  std::uniform_real_distribution<double> fraction(0.5, 1.0);
+  double duration = ref.seconds;
   const fs::path out = dir.path() / "killed";
   int killed = 0, results_seen = 0;
-  for (int k = 0; k < kKills; ++k) {
-    const double at = moment(random);
+  for (int k = 0; k < kMaxRuns && killed < kKills; ++k) {
+    const double at = fraction(random) * duration;
     const pid_t pid = start(args, out);
     std::this_thread::sleep_for(std::chrono::duration<double>(at));
     ::kill(pid, SIGKILL);
@@ -94,6 +96,7 @@ void kill_at_random_moments(const std::vector<std::string>& args) {
       ++killed;
     } else {
       EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "run " << k << " failed";
+      duration *= 0.8;
     }
     for (const auto& [name, bytes] : files_below(out)) {
       SCOPED_TRACE("kill " + std::to_string(k) + " at " + std::to_string(at) +
@@ -106,8 +109,8 @@ void kill_at_random_moments(const std::vector<std::string>& args) {
       EXPECT_TRUE(bytes == it->second) << "differs from the complete run's";
     }
   }
-  // Most kills must land inside a run, or the test tested nothing.
-  EXPECT_GE(killed, kKills / 2) << "complete run " << ref.seconds << " s";
+  // Kills must land inside runs, or the test tested nothing.
+  EXPECT_EQ(killed, kKills) << "complete run " << ref.seconds << " s";
   ::testing::Test::RecordProperty("killed", killed);
   ::testing::Test::RecordProperty("results_seen", results_seen);
 }
