@@ -55,6 +55,10 @@ endif()
 # the tests' ones.
 set(MOWERSIM_EXTRA_BEAM_ELEMENTS "" CACHE STRING "Element counts of extra TimoshenkoBeam FMUs")
 set(MOWERSIM_TEST_BEAM_ELEMENTS 6)
+if(MOWERSIM_COMPONENT_TESTS)
+  # The MTR 122 convergence test (tests/vehicle) compares 48 with 96 elements per longeron.
+  list(APPEND MOWERSIM_TEST_BEAM_ELEMENTS 96)
+endif()
 if(MOWERSIM_TESTS)
   set(beam_elements ${MOWERSIM_EXTRA_BEAM_ELEMENTS} ${MOWERSIM_TEST_BEAM_ELEMENTS})
   list(REMOVE_DUPLICATES beam_elements)
