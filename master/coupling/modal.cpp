@@ -162,6 +162,12 @@ std::vector<Mode> sparse_modes(const Descriptor& d, SparseModalOptions o, Sparse
   }
 }
 
+double pencil_residual(const Descriptor& d, std::complex<double> s, const Eigen::VectorXcd& z, double shift) {
+  const Scaled scaling = equilibrate(SparseMatrix(d.a - shift * d.e));
+  const double norm = SparseMatrix(scaling.dr.asDiagonal() * d.a * scaling.dc.asDiagonal()).norm();
+  return scaled_residual(d, scaling, s, z, norm);
+}
+
 Eigen::VectorXcd port_shape(const Descriptor& d, const Mode& mode) {
   Eigen::VectorXcd y = d.port_motion.cast<Complex>() * mode.shape;
   // Phase and scale: the largest translation becomes real and 1.

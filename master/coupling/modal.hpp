@@ -36,6 +36,11 @@ struct SparseModalStats {
 std::vector<Mode> sparse_modes(const Descriptor& d, SparseModalOptions options = {},
                                SparseModalStats* stats = nullptr);
 
+// Residual of any eigenpair (s, z) on the equilibrated pencil, as Mode::residual of
+// sparse_modes: |Dr (A - s E) z| / (|Dr A Dc|_F |Dc^-1 z|), Dr and Dc the row and column
+// scalings of A - shift E. To judge a pair from another solver by the same measure.
+double pencil_residual(const Descriptor& d, std::complex<double> s, const Eigen::VectorXcd& z, double shift = -2.0);
+
 // Shape of a mode at the ports: 6 complex values per port (ux uy uz rx ry rz), port order of
 // d.ports. Normalised so that the largest translation is real and 1.
 Eigen::VectorXcd port_shape(const Descriptor& d, const Mode& mode);

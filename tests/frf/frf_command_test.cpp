@@ -122,7 +122,8 @@ TEST(FrfCommand, UnknownProbeIsNamedAndNothingIsWritten) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("--input P7: "));
     EXPECT_THAT(e.what(), ::testing::HasSubstr("has no probe of that name (probes: P1, P2)"));
   }
-  EXPECT_FALSE(fs::exists(dir / "out"));
+  // The output folder is checked (made and proven writable) before any work; no file in it.
+  EXPECT_TRUE(!fs::exists(dir / "out") || fs::is_empty(dir / "out"));
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ def node_x(i):
 # --- Wheels and tires ------------------------------------------------------------------------
 REAR_X, FRONT_X = 0.20, 0.20 + 1.25          # wheelbase 1250 mm (paper, Table 1)
 REAR_R, FRONT_R = 0.254, 0.203               # 20x10.00-10 and 16x6.50-8: half the diameter
-REAR_TRACK, FRONT_TRACK = 0.80, 0.75          # outer width 0.80 + 0.254 = 1.05 m < 1.255 m
+REAR_TRACK, FRONT_TRACK = 0.86, 0.75          # rear outer width 0.86 + 0.254 = 1.11 m < 1.255 m
 TIRE_K_GUESS = 125000.0                       # N/m: 0.5 MN/m in all for heave near 8 Hz
 
 # --- Rigid bodies: name -> mass, cog, box (dx, dy, dz), attachment nodes, reason -------------
