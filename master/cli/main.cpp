@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
   app.option_defaults()->always_capture_default();  // --help shows every default
   app.footer(
       "Results go to --out, by default out/<command> below the working directory (out/analysis, "
-      "out/simulate, out/linearized, out/demo, out/modes, out/calibration).\nExit status: 0 done, "
+      "out/simulate, out/linearized, out/demo, out/modes, out/calibration, out/frf).\nExit status: 0 done, "
       "1 the run failed, 2 a command-line error; a failure prints one line 'mowersim: error: "
       "...'. See docs/cli.md.\n");
 
