@@ -26,22 +26,6 @@ std::string point(const Eigen::Vector3d& p) {
   return format("(%.4g, %.4g, %.4g) m", p.x(), p.y(), p.z());
 }
 
-const char* type_name(system::JointType t) {
-  switch (t) {
-    case system::JointType::fixed:
-      return "fixed";
-    case system::JointType::spherical:
-      return "spherical";
-    case system::JointType::revolute:
-      return "revolute";
-    case system::JointType::rod:
-      return "rod";
-    case system::JointType::bushing:
-      return "bushing";
-  }
-  return "?";
-}
-
 }  // namespace
 
 void check_input_file(const std::filesystem::path& path, const std::string& what) {
@@ -110,7 +94,7 @@ std::vector<std::string> check_joint_offsets(const system::SystemSpec& spec,
     if (!(distance > limit)) continue;
     const std::string a = j.a.component + "." + j.a.port, b = j.b.component + "." + j.b.port;
     std::string what = spec.file.string() + ":" + std::to_string(j.line) + ": " +
-                       type_name(j.type) + " joint '" + j.name + "': ports " + a + " at " +
+                       system::joint_type_name(j.type) + " joint '" + j.name + "': ports " + a + " at " +
                        point(pa) + " and " + b + " at " + point(pb) + " are " +
                        format("%.4g m", distance) + " apart in the reference pose";
     if (accept_offsets) {
@@ -120,7 +104,7 @@ std::vector<std::string> check_joint_offsets(const system::SystemSpec& spec,
       continue;
     }
     throw std::runtime_error(what + format(" (more than %g m", limit) + " for a " +
-                             type_name(j.type) +
+                             system::joint_type_name(j.type) +
                              " joint); place the ports at the same point (their position "
                              "parameters: mowersim info " +
                              spec.file.string() + "), or pass --accept-offsets to keep " +

@@ -139,21 +139,6 @@ void describe(std::ostringstream& s, const ModelDescription& md,
     s << "  and " << locals << " local variables (derivatives and others), also valid for --var\n";
 }
 
-const char* joint_type(system::JointType t) {
-  switch (t) {
-    case system::JointType::fixed:
-      return "fixed";
-    case system::JointType::spherical:
-      return "spherical";
-    case system::JointType::revolute:
-      return "revolute";
-    case system::JointType::rod:
-      return "rod";
-    case system::JointType::bushing:
-      return "bushing";
-  }
-  return "?";
-}
 
 }  // namespace
 
@@ -231,7 +216,7 @@ std::string describe_system(const std::filesystem::path& ssd) {
   };
   if (!spec.joints.empty()) s << "\njoints:\n";
   for (const auto& j : spec.joints) {
-    s << "  " << j.name << " (line " << j.line << "): " << joint_type(j.type) << " " << name(j.a)
+    s << "  " << j.name << " (line " << j.line << "): " << system::joint_type_name(j.type) << " " << name(j.a)
       << " - " << name(j.b);
     const auto pa = position(j.a), pb = position(j.b);
     if (pa && pb) s << ", ports " << number((*pb - *pa).norm()) << " m apart in the reference pose";

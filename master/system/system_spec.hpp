@@ -40,6 +40,23 @@ struct PortRef {
 // offset. For a joint to the ground, b is the ground at a's reference position.
 enum class JointType { fixed, spherical, revolute, rod, bushing };
 
+// The type's name as the mechanics annotation writes it (docs/ssd.md).
+inline const char* joint_type_name(JointType t) {
+  switch (t) {
+    case JointType::fixed:
+      return "fixed";
+    case JointType::spherical:
+      return "spherical";
+    case JointType::revolute:
+      return "revolute";
+    case JointType::rod:
+      return "rod";
+    case JointType::bushing:
+      return "bushing";
+  }
+  return "?";
+}
+
 struct JointSpec {
   std::string name;
   JointType type = JointType::fixed;
