@@ -31,9 +31,16 @@ inline void write_zip(const std::filesystem::path& out, const std::vector<ZipEnt
     if (!e.name.empty() && e.name.back() == '/') {
       index = zip_dir_add(z, e.name.c_str(), 0);
     } else {
-      void* copy = std::malloc(e.content.size() + 1);
-      std::memcpy(copy, e.content.data(), e.content.size());
-      zip_source_t* src = zip_source_buffer(z, copy, e.content.size(), 1);
+      // libzip does not free a zero-length buffer it was told to own (LeakSanitizer found it):
+      // an empty entry gets no buffer.
+      zip_source_t* src = nullptr;
+      if (e.content.empty()) {
+        src = zip_source_buffer(z, nullptr, 0, 0);
+      } else {
+        void* copy = std::malloc(e.content.size());
+        std::memcpy(copy, e.content.data(), e.content.size());
+        src = zip_source_buffer(z, copy, e.content.size(), 1);
+      }
       index = zip_file_add(z, e.name.c_str(), src, 0);
     }
     if (index < 0)
