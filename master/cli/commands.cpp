@@ -21,17 +21,17 @@
 
 namespace mowersim::cli {
 
-namespace {
-
-using coupling::Assembly;
-
-std::unique_ptr<Assembly> load(const system::SystemSpec& spec) {
+std::unique_ptr<coupling::Assembly> load_assembly(const system::SystemSpec& spec) {
   std::vector<std::unique_ptr<coupling::Subsystem>> subsystems;
   for (const auto& c : spec.components) {
     subsystems.push_back(std::make_unique<coupling::FmuSubsystem>(c, spec.gravity));
   }
-  return std::make_unique<Assembly>(std::move(subsystems), spec.joints, spec.probes);
+  return std::make_unique<coupling::Assembly>(std::move(subsystems), spec.joints, spec.probes);
 }
+
+namespace {
+
+using coupling::Assembly;
 
 // Progress on a terminal for runs longer than about 2 s: "t = 0.52 / 2 s (26 %)".
 class Progress {
@@ -299,7 +299,7 @@ namespace {
 std::unique_ptr<Assembly> load_checked(const std::filesystem::path& ssd, bool accept_offsets,
                                        system::SystemSpec& spec) {
   spec = system::read_ssd(ssd);
-  auto a = load(spec);
+  auto a = load_assembly(spec);
   warn(check_joint_offsets(spec, *a, accept_offsets));
   return a;
 }
@@ -504,7 +504,7 @@ int analyze_steps(const AnalyzeOptions& o, const system::SystemSpec& spec, Assem
       report.publish(o.cosim ? pending : std::string());
     }
     if (o.cosim) {
-      auto b = load(spec);  // a fresh assembly: co-simulation instances from the start values
+      auto b = load_assembly(spec);  // a fresh assembly: co-simulation instances from the start values
       so.coupling = Coupling::cosim;
       cosim = run(*b, so, o.from_equilibrium ? eq.x : b->start_states(), {});
       io::write_file_atomically(o.out / "transient_cosim.csv", csv(cosim));

@@ -5,11 +5,19 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "master/coupling/assembly.hpp"
+#include "master/system/system_spec.hpp"
+
 namespace mowersim::cli {
+
+// Every component of `spec` as an FMU subsystem, joined by its joints and probes (the assembly
+// every command works on). Throws what FmuSubsystem and Assembly throw.
+std::unique_ptr<coupling::Assembly> load_assembly(const system::SystemSpec& spec);
 
 // A command line that is well formed for the parser but asks for something that cannot be done
 // or would silently do nothing (an option that does not apply to the chosen coupling, a stop

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "master/cli/checks.hpp"
+#include "master/cli/commands.hpp"
 #include "master/coupling/assembly.hpp"
 #include "master/coupling/fmu_subsystem.hpp"
 #include "master/coupling/statics.hpp"
@@ -61,11 +62,8 @@ ModalSolution solve_named_modes(const system::SystemSpec& spec, double fmax_hz,
     if (!found) throw std::runtime_error("--chassis: no component '" + c + "' in " + spec.file.string());
   }
   auto t0 = Clock::now();
-  std::vector<std::unique_ptr<coupling::Subsystem>> subsystems;
-  for (const auto& c : spec.components) {
-    subsystems.push_back(std::make_unique<coupling::FmuSubsystem>(c, spec.gravity));
-  }
-  coupling::Assembly a(std::move(subsystems), spec.joints, spec.probes);
+  const auto owned = load_assembly(spec);
+  coupling::Assembly& a = *owned;
   check_joint_offsets(spec, a, false);  // throws for ports apart in the reference pose
   r.load_s = since(t0);
   t0 = Clock::now();
