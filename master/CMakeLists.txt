@@ -9,9 +9,28 @@ target_link_libraries(mowersim_analysis PUBLIC Eigen3::Eigen)
 target_include_directories(mowersim_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 
 # The commands as a library (tests drive them without a process), the executable is main.cpp.
+# The report (docs/report.md): Debian's JavaScript libraries and the page's own files embedded
+# at build time (report/assets.cpp.in), so the program writes a page that needs no network.
+set(MOWERSIM_THREE_JS /usr/share/javascript/three/three.min.js CACHE FILEPATH "three.js (libjs-three)")
+set(MOWERSIM_ORBIT_CONTROLS_JS /usr/share/javascript/three/examples/js/controls/OrbitControls.js
+  CACHE FILEPATH "three.js OrbitControls (libjs-three)")
+set(MOWERSIM_CHART_JS /usr/share/javascript/chart.js/chart.min.js CACHE FILEPATH "Chart.js (libjs-chart.js)")
+set(MOWERSIM_REPORT_DIR ${CMAKE_CURRENT_SOURCE_DIR}/report)
+set(report_assets ${MOWERSIM_THREE_JS} ${MOWERSIM_ORBIT_CONTROLS_JS} ${MOWERSIM_CHART_JS}
+  ${MOWERSIM_REPORT_DIR}/page.html ${MOWERSIM_REPORT_DIR}/page.css ${MOWERSIM_REPORT_DIR}/page.js)
+foreach(f ${report_assets})
+  if(NOT EXISTS ${f})
+    message(FATAL_ERROR "${f} is missing: the report embeds it (scripts/install-deps installs libjs-three and libjs-chart.js)")
+  endif()
+endforeach()
+configure_file(report/assets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp @ONLY)
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp PROPERTIES OBJECT_DEPENDS "${report_assets}")
+
 add_library(mowersim_cli STATIC cli/command_line.cpp cli/checks.cpp cli/demo.cpp cli/commands.cpp
-  cli/info.cpp cli/modes_command.cpp)
-target_link_libraries(mowersim_cli PUBLIC mowersim_import mowersim_analysis mowersim_system mowersim_coupling CLI11::CLI11)
+  cli/info.cpp cli/modes_command.cpp cli/report_command.cpp report/report.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp)
+target_link_libraries(mowersim_cli PUBLIC mowersim_import mowersim_analysis mowersim_system mowersim_coupling
+  mowersim_frf CLI11::CLI11)
 add_executable(mowersim cli/main.cpp)
 target_link_libraries(mowersim PRIVATE mowersim_cli mowersim_frf_cli)
 # The CLI finds the FMUs next to itself (build/bin/../fmus); it needs them built.

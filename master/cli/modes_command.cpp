@@ -18,6 +18,7 @@
 #include "master/coupling/fmu_subsystem.hpp"
 #include "master/coupling/statics.hpp"
 #include "master/io/atomic_file.hpp"
+#include "master/report/report.hpp"
 #include "master/system/ssd_reader.hpp"
 
 namespace mowersim::cli {
@@ -411,8 +412,12 @@ int modes(const ModesOptions& o) {
   io::write_file_atomically(o.out / "modes.csv", modes_csv(s));
   io::write_file_atomically(o.out / "modes.json", j.dump(1) + "\n");
   io::write_file_atomically(o.out / "summary.txt", report.str());
+  // The page of these results (docs/report.md), from the files just written.
+  report::ReportOptions page;
+  page.reference = o.reference;
+  report::write_report({o.out}, o.out / "report.html", page);
   std::fputs(report.str().c_str(), stdout);
-  std::printf("results written to %s\n", o.out.c_str());
+  std::printf("results written to %s (report.html: the page)\n", o.out.c_str());
   return 0;
 }
 
