@@ -7,7 +7,7 @@
   const data = JSON.parse(document.getElementById('report-data').textContent);
   const root = document.getElementById('report');
   // What drew, for a reader and for the browser test (tests/report): one entry per chart and view.
-  const stats = { charts: [], views: [] };
+  const stats = { charts: [], views: [], timing_ms: { glue_start: performance.now() } };
   const charts = [];
   const palette = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf'];
 
@@ -55,9 +55,12 @@
     return s;
   }
   function chart(parent, kind, config, cls) {
+    // Fixed sizes, not responsive: a responsive chart measures its container, which makes the
+    // browser lay out the whole page again for every chart (seconds on the full vehicle).
+    const size = { '': [560, 230], small: [560, 130], square: [520, 460] }[cls || ''];
     const box = el('div', { class: 'plot' + (cls ? ' ' + cls : '') }, parent);
-    const canvas = el('canvas', {}, box);
-    config.options = Object.assign({ animation: false, responsive: true, maintainAspectRatio: false, normalized: true }, config.options);
+    const canvas = el('canvas', { width: size[0], height: size[1] }, box);
+    config.options = Object.assign({ animation: false, responsive: false, normalized: true }, config.options);
     const c = new Chart(canvas.getContext('2d'), config);
     charts.push(c);
     stats.charts.push({ kind: kind, canvas: canvas, chart: c });
@@ -105,8 +108,9 @@
     const centre = bounds.getCenter(new THREE.Vector3());
     const size = Math.max(bounds.getSize(new THREE.Vector3()).length(), 1e-3);
 
-    const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-    renderer.setPixelRatio(window.devicePixelRatio || 1);
+    // No multisampling: without a GPU (SwiftShader) it multiplies the cost of every frame.
+    const renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
+    renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     renderer.setSize(box.clientWidth, box.clientHeight);
     renderer.setClearColor(0xfafbfc);
     box.appendChild(renderer.domElement);
@@ -308,7 +312,6 @@
       // First shown: the first elastic mode (rigid-body modes at 0 Hz come first in the list).
       let first = set.modes.findIndex((m) => m.frequency_hz > 1e-6);
       select(first < 0 ? 0 : first);
-      if (view) view.start();
 
       if (set.reference) {
         const ref = set.reference;
@@ -524,10 +527,11 @@
     }
   }
 
-  modesSection();
-  frfSection();
-  macSection();
-  diagnosisSection();
+  for (const [name, draw] of [['modes', modesSection], ['frf', frfSection], ['mac', macSection], ['diagnosis', diagnosisSection]]) {
+    const t = performance.now();
+    draw();
+    stats.timing_ms[name] = performance.now() - t;
+  }
   if (!root.children.length) el('p', { text: 'Nothing to show.' }, root);
 
   window.mowersimReport = {
@@ -537,7 +541,10 @@
     // Resolves once every chart and 3D view has drawn a frame (the browser test waits for it).
     ready: new Promise((resolve) => requestAnimationFrame(() => {
       stats.views.forEach((v) => v.frame());
-      resolve({ charts: stats.charts.length, views: stats.views.length, ms: performance.now() });
+      stats.timing_ms.ready = performance.now();
+      // The animations start once everything has drawn: their frames would slow the rest.
+      stats.views.forEach((v) => v.start());
+      resolve({ charts: stats.charts.length, views: stats.views.length, ms: performance.now(), timing_ms: stats.timing_ms });
     })),
   };
 })();

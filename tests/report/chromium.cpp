@@ -10,6 +10,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -124,6 +127,39 @@ HeadlessChromium::~HeadlessChromium() {
   if (from_browser_ >= 0) close(from_browser_);
 }
 
+double HeadlessChromium::cpu_seconds() const {
+  // /proc/<pid>/stat: field 4 is the parent, 14 and 15 user and system time in clock ticks
+  // (after the command name in parentheses, which may hold spaces).
+  std::map<int, std::pair<int, double>> procs;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream in(e.path() / "stat");
+    std::string text;
+    if (!std::getline(in, text)) continue;
+    const auto close = text.rfind(')');
+    if (close == std::string::npos) continue;
+    std::istringstream rest(text.substr(close + 2));
+    std::string state;
+    int ppid = 0;
+    long long skip = 0, utime = 0, stime = 0;
+    rest >> state >> ppid;
+    for (int f = 5; f <= 13; ++f) rest >> skip;
+    rest >> utime >> stime;
+    procs[std::stoi(name)] = {ppid, static_cast<double>(utime + stime) / sysconf(_SC_CLK_TCK)};
+  }
+  double total = 0;
+  for (const auto& [pid, info] : procs) {
+    for (int p = pid; p > 1 && procs.count(p); p = procs[p].first) {
+      if (p == pid_) {
+        total += info.second;
+        break;
+      }
+    }
+  }
+  return total;
+}
+
 json HeadlessChromium::read_message(double timeout_s) {
   const auto start = Clock::now();
   for (;;) {
@@ -199,6 +235,7 @@ PageVisit visit(HeadlessChromium& browser, const fs::path& html, const std::stri
                {{"width", width}, {"height", height}, {"deviceScaleFactor", 1}, {"mobile", false}},
                session);
   const std::string url = "file://" + fs::absolute(html).lexically_normal().string();
+  const double cpu_before = browser.cpu_seconds();
   const auto start = Clock::now();
   browser.call("Page.navigate", {{"url", url}}, session);
   browser.wait_for_event("Page.loadEventFired", session, 60.0);
@@ -209,6 +246,7 @@ PageVisit visit(HeadlessChromium& browser, const fs::path& html, const std::stri
                                  {"returnByValue", true}},
                                 session, 60.0);
     v.open_ms = 1000.0 * seconds_since(start);
+    v.cpu_ms = 1000.0 * (browser.cpu_seconds() - cpu_before);
     if (r.contains("exceptionDetails"))
       v.errors.push_back("ready: " + r["exceptionDetails"].dump());
     v.ready = r["result"].value("value", json());

@@ -36,6 +36,8 @@ class HeadlessChromium {
                                 double timeout_s = 30.0);
   const std::vector<nlohmann::json>& events() const { return events_; }
   const std::filesystem::path& log_file() const { return log_; }
+  // CPU time (user + system, s) used so far by the browser's processes that are alive.
+  double cpu_seconds() const;
 
  private:
   nlohmann::json read_message(double timeout_s);
@@ -51,11 +53,14 @@ class HeadlessChromium {
 // One page opened in a new tab: what it logged, what it asked for, how long it took and what
 // it showed.
 struct PageVisit {
-  double open_ms = 0;                 // from the navigation to window.mowersimReport.ready resolved
-  nlohmann::json ready;               // what the ready promise resolved with (or null without one)
-  nlohmann::json checks;              // the result of the `checks` expression
-  std::vector<std::string> errors;    // console errors, exceptions, error log entries
-  std::vector<std::string> requests;  // every URL the page requested
+  double open_ms = 0;     // from the navigation to window.mowersimReport.ready resolved
+  nlohmann::json ready;   // what the ready promise resolved with (or null without one)
+  nlohmann::json checks;  // the result of the `checks` expression
+  // CPU time (user + system) of every process of the browser from the navigation to ready:
+  // what opening the page costs, which a machine loaded by other work does not inflate.
+  double cpu_ms = 0;
+  std::vector<std::string> errors;            // console errors, exceptions, error log entries
+  std::vector<std::string> requests;          // every URL the page requested
   std::vector<std::string> requests_outside;  // those not file:, data:, blob: or about:
   std::string png;                            // screenshot of the whole page (PNG bytes)
 };

@@ -52,6 +52,11 @@ const char* kChecks = R"JS(
       points: s.chart.data.datasets.map((d) => d.data.length) }, inked(s.canvas))),
     views: r.stats.views.map((v) => Object.assign({ calls: v.renderer.info.render.calls }, inked(v.canvas))),
     pickers: document.querySelectorAll('select[id^=mode-picker]').length,
+    // The log-frequency toggle switches every FRF chart's axis (the screenshot shows it so).
+    logarithmic: (() => {
+      document.getElementById('frf-logx').click();
+      return r.stats.charts.filter((s) => s.kind.startsWith('frf') && s.chart.scales.x.type === 'logarithmic').length;
+    })(),
     referenceRows: document.querySelectorAll('#modes table')[1] ? document.querySelectorAll('#modes table')[1].rows.length : 0,
   };
 })()
@@ -174,18 +179,20 @@ std::string joined(const std::vector<std::string>& v) {
   return s;
 }
 
-// The bound the test asserts on the time to ready: the goal is 2 s (docs/report.md gives the
-// measured time); 10 s leaves room for a machine shared with other builds, where the same
-// page was measured at up to a few seconds.
-constexpr double kOpenBoundMs = 10000.0;
+// The bound the test asserts on the time to ready: the goal is 2 s on an idle machine
+// (docs/report.md gives the measured times); 30 s leaves room for a machine shared with other
+// builds, where a load average of 18 on 2 cores was measured to stretch it to about 10 s.
+constexpr double kOpenBoundMs = 30000.0;
 
 TEST_F(ReportInBrowser, FullVehicleOpensWithoutErrorsOfflineAndDrawsEveryPlotAndThe3DView) {
   const test::PageVisit v = test::visit(*browser_, kOut / "full" / "report.html", kChecks, true);
   write(kOut / "full" / "report.png", v.png);
   std::printf(
-      "full MTR 122 report: ready %.0f ms after navigation (page's own clock %.0f ms), %zu charts, "
-      "%zu 3D views\n",
-      v.open_ms, v.ready.value("ms", 0.0), v.checks["charts"].size(), v.checks["views"].size());
+      "full MTR 122 report: ready %.0f ms after navigation, the browser's processes used %.0f ms "
+      "of CPU meanwhile; "
+      "page's clock at ready %.0f ms, sections %s; %zu charts, %zu 3D views\n",
+      v.open_ms, v.cpu_ms, v.ready.value("ms", 0.0), v.ready["timing_ms"].dump().c_str(),
+      v.checks["charts"].size(), v.checks["views"].size());
   EXPECT_TRUE(v.errors.empty()) << "the page logged:" << joined(v.errors);
   EXPECT_TRUE(v.requests_outside.empty())
       << "requests that leave the file:" << joined(v.requests_outside);
@@ -208,6 +215,7 @@ TEST_F(ReportInBrowser, FullVehicleOpensWithoutErrorsOfflineAndDrawsEveryPlotAnd
       << "draw calls of the 3D view";  // beams, bodies, joints, probes
   EXPECT_GT(view["colours"].get<int>(), 20) << "distinct colours on the 3D canvas";
   EXPECT_EQ(v.checks["pickers"], 1);
+  EXPECT_EQ(v.checks["logarithmic"], 18) << "FRF charts on a log frequency axis after the toggle";
   EXPECT_EQ(v.checks["referenceRows"], 7) << "header + Table 2's six modes";
   // Not blank: a white page with a few lines has a luminance variance well under 100; this
   // page with tables, curves and the 3D view has thousands.
@@ -230,21 +238,6 @@ TEST_F(ReportInBrowser, PageThatModesWritesOpensWithoutErrorsAndAnimates) {
   EXPECT_TRUE(v.errors.empty()) << joined(v.errors);
   EXPECT_TRUE(v.requests_outside.empty()) << joined(v.requests_outside);
   EXPECT_TRUE(v.checks["moved"].get<bool>()) << "the 3D view did not change in 400 ms of animation";
-}
-
-TEST_F(ReportInBrowser, LogFrequencyToggleSwitchesEveryFrfAxis) {
-  const char* toggle = R"JS(
-    (() => {
-      const box = document.getElementById('frf-logx');
-      box.click();
-      const r = window.mowersimReport;
-      const frf = r.stats.charts.filter((s) => s.kind.startsWith('frf'));
-      return { charts: frf.length, logarithmic: frf.filter((s) => s.chart.scales.x.type === 'logarithmic').length };
-    })())JS";
-  const test::PageVisit v = test::visit(*browser_, kOut / "full" / "report.html", toggle, true);
-  EXPECT_TRUE(v.errors.empty()) << joined(v.errors);
-  EXPECT_EQ(v.checks["charts"], 18);
-  EXPECT_EQ(v.checks["logarithmic"], 18);
 }
 
 TEST_F(ReportInBrowser, HarnessSeesConsoleErrorsAndRequestsThatWouldLeaveTheFile) {
