@@ -19,3 +19,9 @@ if(MOWERSIM_COMPONENT_TESTS)
   add_test(NAME ReportInBrowser COMMAND report_browser_tests)
   set_tests_properties(ReportInBrowser PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
+
+# The command as a user runs it: an input that does not exist is named in one line, exit 1.
+add_test(NAME Report.MissingInputIsNamedInOneLineWithExit1
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:mowersim>;report;${CMAKE_BINARY_DIR}/test-out/report/no_such_run;--out;${CMAKE_BINARY_DIR}/test-out/report/cli/report.html"
+          -DEXIT=1 "-DEXPECT=report input [^\n]*no_such_run: no such file or folder"
+          -P ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
