@@ -426,7 +426,12 @@
       if (!a) return 4;
       return Math.min((a.right - a.left) / nc, (a.bottom - a.top) / nr) / 2 / Math.SQRT1_2;
     };
-    const ticks = (labels) => ({ stepSize: 1, autoSkip: false, callback: (v) => (Number.isInteger(v) && labels[v] !== undefined ? labels[v] : '') });
+    // One tick per row and column, at the cell centres 0, 1, ..., labelled with the modes.
+    const axis = (labels, extra) => Object.assign({
+      type: 'linear', min: -0.5, max: labels.length - 0.5, grid: { display: false },
+      afterBuildTicks: (scale) => { scale.ticks = labels.map((_, i) => ({ value: i })); },
+      ticks: { autoSkip: false, callback: (v) => (labels[v] !== undefined ? labels[v] : '') },
+    }, extra);
     return chart(parent, 'mac', {
       type: 'scatter',
       data: { datasets: [{ label: 'MAC', data: cells, pointStyle: 'rect', pointRadius: half, pointHoverRadius: half,
@@ -434,10 +439,7 @@
       options: {
         parsing: false,
         plugins: { legend: { display: false }, tooltip: { callbacks: { label: (ctx) => m.rows[ctx.raw.y] + ' / ' + m.columns[ctx.raw.x] + ': ' + ctx.raw.v.toFixed(3) } } },
-        scales: {
-          x: { type: 'linear', min: -0.5, max: nc - 0.5, ticks: ticks(m.columns), grid: { display: false } },
-          y: { type: 'linear', min: -0.5, max: nr - 0.5, reverse: true, ticks: ticks(m.rows), grid: { display: false } },
-        },
+        scales: { x: axis(m.columns), y: axis(m.rows, { reverse: true }) },
       },
     }, 'square');
   }
@@ -461,7 +463,7 @@
     const poles = st.poles || [];
     const ds = (stable, label, colour, style) => ({
       label: label, data: poles.filter((p) => !!p.stable === stable).map((p) => ({ x: p.frequency_hz, y: p.order, zeta: p.damping_ratio })),
-      backgroundColor: colour, borderColor: colour, pointStyle: style, pointRadius: stable ? 4 : 3,
+      backgroundColor: colour, borderColor: colour, pointStyle: style, pointRadius: stable ? 4 : 5,
     });
     return chart(parent, 'stabilisation', {
       type: 'scatter',
@@ -469,8 +471,8 @@
       options: {
         parsing: false,
         plugins: { tooltip: { callbacks: { label: (ctx) => 'order ' + ctx.raw.y + ': ' + ctx.raw.x.toFixed(3) + ' Hz, ζ ' + value(ctx.raw.zeta) } } },
-        scales: { x: { type: 'linear', title: { display: true, text: 'frequency (Hz)' } },
-          y: { type: 'linear', title: { display: true, text: 'model order' }, ticks: { stepSize: 1 } } },
+        scales: { x: { type: 'linear', grace: '5%', title: { display: true, text: 'frequency (Hz)' } },
+          y: { type: 'linear', grace: 1, title: { display: true, text: 'model order' }, ticks: { stepSize: 1 } } },
       },
     }, 'square');
   }
@@ -494,7 +496,7 @@
         summary.push(['cause', (d.cause.kind || '') + (d.cause.location ? ' at ' + d.cause.location : '')]);
         for (const [k, v] of Object.entries(d.cause.parameters || {})) summary.push(['  ' + k, value(v)]);
       } else if (d.cause === null) summary.push(['cause', 'none named']);
-      if (summary.length) table(card, ['', ''], summary, ['text', 'text']);
+      if (summary.length) table(card, ['', 'value'], summary, ['text', 'text']);
       if (d.discrepancies && d.discrepancies.length) {
         el('h3', { text: 'Discrepancies' }, card);
         table(card, ['quantity', 'mode / probe', 'measured', 'simulated', 'error'],
