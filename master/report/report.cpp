@@ -473,10 +473,12 @@ json read_frf_uff(const fs::path& file) {
 }
 
 // The input a path holds, added to `data`.
-void add_input(const fs::path& input, json& data, const ReportOptions& options) {
+void add_input(const fs::path& given, json& data, const ReportOptions& options) {
   std::error_code ec;
-  if (!fs::exists(input, ec))
-    throw std::runtime_error("report input " + input.string() + ": no such file or folder");
+  if (!fs::exists(given, ec))
+    throw std::runtime_error("report input " + given.string() + ": no such file or folder");
+  // Absolute, so that a folder given as "." or a file without a folder still has a name.
+  const fs::path input = fs::absolute(given).lexically_normal();
   auto add_modes = [&](json s, const fs::path& summary) {
     fs::path ref = options.reference;
     if (ref.empty() && !summary.empty() && fs::exists(summary)) {
