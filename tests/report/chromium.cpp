@@ -283,8 +283,10 @@ PageVisit visit(HeadlessChromium& browser, const fs::path& html, const std::stri
     const json& p = e["params"];
     if (m == "Runtime.consoleAPICalled" && (p["type"] == "error" || p["type"] == "assert")) {
       std::string text = "console." + p["type"].get<std::string>() + ":";
-      for (const auto& a : p["args"])
-        text += " " + (a.contains("value") ? a["value"].dump() : a.value("description", ""));
+      for (const auto& a : p["args"]) {
+        text += ' ';
+        text += a.contains("value") ? a["value"].dump() : a.value("description", "");
+      }
       v.errors.push_back(text);
     } else if (m == "Runtime.exceptionThrown") {
       const auto& d = p["exceptionDetails"];
