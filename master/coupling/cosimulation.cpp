@@ -216,4 +216,17 @@ Eigen::VectorXd CoSimulation::states() {
   return x;
 }
 
+OutputSample CoSimulation::sample(const std::vector<NamedOutput>& outputs) {
+  OutputSample o;
+  o.time = time();
+  o.probe_motion = assembly_.probe_rows() * y_;
+  o.probe_velocity = assembly_.probe_rows() * yv_;
+  o.named.resize(static_cast<Eigen::Index>(outputs.size()));
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    o.named[static_cast<Eigen::Index>(k)] =
+        assembly_.subsystems().at(outputs[k].subsystem)->cs_real_variable(outputs[k].variable);
+  }
+  return o;
+}
+
 }  // namespace mowersim::coupling

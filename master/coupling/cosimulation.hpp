@@ -15,6 +15,7 @@
 #include <cstdint>
 
 #include "master/coupling/assembly.hpp"
+#include "master/coupling/named_output.hpp"
 
 namespace mowersim::coupling {
 
@@ -59,6 +60,11 @@ class CoSimulation {
   double residual() const { return residual_; }               // |r|_inf after the last step, m/s
   int last_iterations() const { return last_iterations_; }
   long num_subsystem_steps() const { return subsystem_steps_; }
+
+  // The probes' motion and velocity (from the port outputs of the last step) and the
+  // `outputs` read from each subsystem's co-simulation view (Subsystem::cs_real_variable), at
+  // time(). Call after initialize or step. Throws what the subsystems throw.
+  OutputSample sample(const std::vector<NamedOutput>& outputs);
 
  private:
   // Unknowns p = [lambda_a; lambda_b] (ramp) or lambda (held).

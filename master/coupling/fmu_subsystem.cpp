@@ -256,4 +256,26 @@ void FmuSubsystem::cs_restore_state() {
   cs_->set_state(saved_);
 }
 
+fmi2ValueReference FmuSubsystem::real_reference(const std::string& variable) const {
+  const import::ModelDescription& md = fmu_->description();
+  const auto it = md.by_name.find(variable);
+  if (it == md.by_name.end() || md.variables[it->second].type != import::VariableType::real) {
+    throw std::runtime_error("component '" + name_ + "' (" + spec_.fmu.filename().string() +
+                             ") has no Real variable '" + variable + "'");
+  }
+  return md.variables[it->second].value_reference;
+}
+
+double FmuSubsystem::real_variable(const std::string& variable) {
+  return me_->get_reals({real_reference(variable)}).front();
+}
+
+double FmuSubsystem::cs_real_variable(const std::string& variable) {
+  if (!cs_) {
+    throw std::runtime_error("component '" + name_ + "': cs_real_variable('" + variable +
+                             "') before cs_initialize");
+  }
+  return cs_->get_reals({real_reference(variable)}).front();
+}
+
 }  // namespace mowersim::coupling

@@ -55,6 +55,13 @@ class FmuSubsystem : public Subsystem {
   void cs_save_state() override;
   void cs_restore_state() override;
 
+  // The Real variable `variable` (any causality) by name, from the ME instance at the point last
+  // set / from the CS instance after its last step. Throws std::runtime_error naming the
+  // component and the variable if the FMU has no Real variable of that name (or cs_ before
+  // cs_initialize), import::FmiError from the FMU.
+  double real_variable(const std::string& variable) override;
+  double cs_real_variable(const std::string& variable) override;
+
   // The FMU's model description, and Real variables (any causality: outputs, port quantities,
   // parameters) read by value reference from the model-exchange instance at the point last set
   // (set_time, set_states, set_port_wrench). For listings and extra output columns; throws
@@ -66,6 +73,7 @@ class FmuSubsystem : public Subsystem {
 
  private:
   void configure(import::FmuInstance& f);
+  fmi2ValueReference real_reference(const std::string& variable) const;
   std::string name_;
   system::ComponentSpec spec_;
   bool gravity_;

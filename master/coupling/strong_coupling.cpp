@@ -389,4 +389,19 @@ long StrongCoupling::num_jacobian_evaluations() const {
   return impl_->jacobians_done + v;
 }
 
+OutputSample StrongCoupling::sample(const std::vector<NamedOutput>& outputs) {
+  Assembly& a = impl_->assembly;
+  OutputSample o;
+  o.time = time();
+  a.derivatives(o.time, states(), multipliers().head(a.num_multipliers()));
+  o.probe_motion = a.probe_rows() * a.port_motions();
+  o.probe_velocity = a.probe_rows() * a.port_velocities();
+  o.named.resize(static_cast<Eigen::Index>(outputs.size()));
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    o.named[static_cast<Eigen::Index>(k)] =
+        a.subsystems().at(outputs[k].subsystem)->real_variable(outputs[k].variable);
+  }
+  return o;
+}
+
 }  // namespace mowersim::coupling

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "master/coupling/assembly.hpp"
+#include "master/coupling/named_output.hpp"
 
 namespace mowersim::coupling {
 
@@ -64,6 +65,12 @@ class StrongCoupling {
   long num_steps() const;
   long num_residual_evaluations() const;
   long num_jacobian_evaluations() const;
+
+  // The probes' motion and velocity and the `outputs` at time(), states() and the
+  // multipliers: sets the assembly's model-exchange point there (Assembly::derivatives), then
+  // reads each output (Subsystem::real_variable). Call after initialize or advance_to. Throws
+  // what the subsystems throw for an unknown variable.
+  OutputSample sample(const std::vector<NamedOutput>& outputs);
 
  private:
   struct Impl;

@@ -20,4 +20,11 @@ std::string Subsystem::event_description(int i, bool rising) const {
   return "event indicator " + std::to_string(i) + (rising ? " rises through zero" : " falls through zero");
 }
 
+double Subsystem::real_variable(const std::string& variable) {
+  throw std::runtime_error("subsystem '" + name() + "' has no readable variable '" + variable +
+                           "' (it exposes only its states and ports)");
+}
+
+double Subsystem::cs_real_variable(const std::string& variable) { return real_variable(variable); }
+
 }  // namespace mowersim::coupling

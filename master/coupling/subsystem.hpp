@@ -98,6 +98,15 @@ class Subsystem {
   virtual Eigen::VectorXd cs_states() = 0;
   virtual void cs_save_state() = 0;
   virtual void cs_restore_state() = 0;
+
+  // --- named outputs (a component's Real variables that are not port quantities: a force
+  // cell's reading, a drive signal) ---
+  // Value of the Real variable `variable` in the model-exchange view at the point last set
+  // (real_variable) or in the co-simulation view after the last cs_do_step
+  // (cs_real_variable). The defaults throw std::runtime_error naming the subsystem and the
+  // variable (a subsystem without a variable table, such as a test mock).
+  virtual double real_variable(const std::string& variable);
+  virtual double cs_real_variable(const std::string& variable);
 };
 
 }  // namespace mowersim::coupling
