@@ -1,6 +1,9 @@
 #include "master/io/uff58.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <cstring>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -38,11 +41,15 @@ std::vector<std::string> tokens(const std::string& line) {
   return out;
 }
 
-// Lines of the text without their end-of-line characters (LF or CR LF).
-std::vector<std::string> split_lines(const std::string& text) {
+// Lines of the text without their end-of-line characters (LF or CR LF); `starts` gets the
+// byte offset of each line and, last, the offset just past the last line (binary data of a
+// dataset 58b starts at a line start).
+std::vector<std::string> split_lines(const std::string& text,
+                                     std::vector<std::size_t>* starts = nullptr) {
   std::vector<std::string> lines;
   std::size_t start = 0;
   while (start < text.size()) {
+    if (starts) starts->push_back(start);
     std::size_t end = text.find('\n', start);
     if (end == std::string::npos) end = text.size();
     std::string l = text.substr(start, end - start);
@@ -50,6 +57,7 @@ std::vector<std::string> split_lines(const std::string& text) {
     lines.push_back(std::move(l));
     start = end + 1;
   }
+  if (starts) starts->push_back(std::min(start, text.size()));
   return lines;
 }
 
@@ -60,10 +68,12 @@ bool is_delimiter(const std::string& line) {
 // Reads the dataset lines of one file, tracking line numbers for messages.
 class Cursor {
  public:
-  Cursor(const std::vector<std::string>& lines, std::string file)
-      : lines_(lines), file_(std::move(file)) {}
+  // `first_line`: the number of the first of `lines` in the file, 1-based.
+  Cursor(const std::vector<std::string>& lines, std::string file, int first_line = 1)
+      : lines_(lines), file_(std::move(file)), first_(first_line) {}
   bool done() const { return i_ >= lines_.size(); }
-  int line() const { return static_cast<int>(i_) + 1; }  // 1-based number of the next line
+  int line() const { return static_cast<int>(i_) + first_; }  // number of the next line
+  std::size_t index() const { return i_; }  // index of the next line in `lines`
   const std::string& peek() const { return lines_[i_]; }
   const std::string& next(const char* what) {
     if (done()) fail(line(), std::string("file ends inside dataset 58, expected ") + what);
@@ -76,6 +86,7 @@ class Cursor {
  private:
   const std::vector<std::string>& lines_;
   std::string file_;
+  int first_ = 1;
   std::size_t i_ = 0;
 };
 
@@ -139,8 +150,33 @@ UffAxis parse_axis(Cursor& c, const char* which) {
   return a;
 }
 
-Uff58Record parse_record(Cursor& c) {
-  Uff58Record r;
+// The shape of record 12 that records 1-11 announce.
+struct DataForm {
+  int n = 0;  // points
+  double x_min = 0.0, dx = 0.0;
+  bool complex = false, dbl = false;
+  int per_point() const { return (complex ? 2 : 1); }
+};
+
+// x and y of `r` from the numbers of record 12 (x interleaved when uneven, each point's
+// ordinate as one real or a real and imaginary pair).
+void fill(Uff58Record& r, const DataForm& d, const std::vector<double>& values) {
+  const int per_point = d.per_point() + (r.even ? 0 : 1);
+  r.x.resize(d.n);
+  r.y.resize(d.n);
+  for (int i = 0; i < d.n; ++i) {
+    const double* p = values.data() + static_cast<std::size_t>(i) * per_point;
+    if (r.even) {
+      r.x[i] = d.x_min + i * d.dx;
+    } else {
+      r.x[i] = *p++;
+    }
+    r.y[i] = d.complex ? std::complex<double>(p[0], p[1]) : std::complex<double>(p[0], 0.0);
+  }
+}
+
+// Records 1-11.
+DataForm parse_header(Cursor& c, Uff58Record& r) {
   for (int i = 0; i < 5; ++i) r.id_lines[i] = trim(c.next("ID line (records 1-5)"));
   // Record 6: 2(I5,I10),2(1X,10A1,I10,I4)
   {
@@ -199,11 +235,23 @@ Uff58Record parse_record(Cursor& c) {
   r.ordinate = parse_axis(c, "ordinate data characteristics (record 9)");
   r.denominator = parse_axis(c, "ordinate denominator characteristics (record 10)");
   r.z_axis = parse_axis(c, "z-axis data characteristics (record 11)");
-  // Record 12.
-  const bool complex = r.ordinate_type == UffOrdinate::complex_single ||
-                       r.ordinate_type == UffOrdinate::complex_double;
-  const bool dbl =
+  DataForm d;
+  d.n = n;
+  d.x_min = x_min;
+  d.dx = dx;
+  d.complex = r.ordinate_type == UffOrdinate::complex_single ||
+              r.ordinate_type == UffOrdinate::complex_double;
+  d.dbl =
       r.ordinate_type == UffOrdinate::real_double || r.ordinate_type == UffOrdinate::complex_double;
+  return d;
+}
+
+Uff58Record parse_record(Cursor& c) {
+  Uff58Record r;
+  const DataForm d = parse_header(c, r);
+  const int n = d.n;
+  const bool complex = d.complex, dbl = d.dbl;
+  // Record 12.
   // Numbers per point and the field widths of one full line.
   const int per_point = (complex ? 2 : 1) + (r.even ? 0 : 1);
   std::vector<int> widths;
@@ -239,41 +287,130 @@ Uff58Record parse_record(Cursor& c) {
                      " expected");
     }
   }
-  r.x.resize(n);
-  r.y.resize(n);
-  for (int i = 0; i < n; ++i) {
-    const double* p = values.data() + static_cast<std::size_t>(i) * per_point;
-    if (r.even) {
-      r.x[i] = x_min + i * dx;
-    } else {
-      r.x[i] = *p++;
-    }
-    r.y[i] = complex ? std::complex<double>(p[0], p[1]) : std::complex<double>(p[0], 0.0);
-  }
+  fill(r, d, values);
   return r;
 }
 
 }  // namespace
 
-std::vector<Uff58Record> parse_uff58(const std::string& text, const std::string& file) {
-  const std::vector<std::string> lines = split_lines(text);
-  Cursor c(lines, file);
-  std::vector<Uff58Record> records;
+namespace {
+
+// Binary dataset 58b (the SDRC/I-DEAS extension of dataset 58): the line "58b" carries
+// Format(I6,1A1,I6,I6,I12,I12,I6,I6,I12,I12): byte ordering (1 little endian, 2 big endian),
+// floating-point format (2 IEEE 754; 1 DEC VMS and 3 IBM are not read), the number of ASCII
+// lines that follow (11: records 1-11 as in dataset 58), the number of bytes of binary data
+// after them (record 12 as raw reals: the ordinates, with each abscissa value interleaved when
+// uneven, all in the ordinate's precision, as pyuff and I-DEAS write them), and four unused
+// fields. The "    -1" closing the dataset follows the data (after an optional line end).
+// Reads one dataset whose "58b" line is the one before c's next line; `text` is the segment
+// the cursor's lines were split from, `starts` their offsets. Returns the offset in `text`
+// just past the closing "    -1" line.
+std::size_t parse_binary_record(Cursor& c, const std::string& id_text, int id_line,
+                                const std::string& text, const std::vector<std::size_t>& starts,
+                                std::vector<Uff58Record>& records) {
+  // The fields after "58b" (the 'b' is column 7 in I6,1A1; some writers shift it).
+  std::vector<std::string> t = tokens(id_text);
+  while (!t.empty() && t.front().find('b') == std::string::npos) t.erase(t.begin());
+  if (!t.empty()) t.erase(t.begin());
+  if (t.size() < 4) {
+    c.fail(id_line, "dataset 58b line holds " + std::to_string(t.size()) +
+                        " fields after '58b', expected byte order, floating-point format, "
+                        "ASCII line count and byte count");
+  }
+  const int order = parse_int(c, id_line, t[0], "dataset 58b byte ordering");
+  const int format = parse_int(c, id_line, t[1], "dataset 58b floating-point format");
+  const int ascii_lines = parse_int(c, id_line, t[2], "dataset 58b number of ASCII lines");
+  const long long bytes = parse_int(c, id_line, t[3], "dataset 58b number of bytes");
+  if (order != 1 && order != 2) {
+    c.fail(id_line, "dataset 58b byte ordering " + std::to_string(order) +
+                        " is not 1 (little endian) or 2 (big endian)");
+  }
+  if (format != 2) {
+    c.fail(id_line, "dataset 58b floating-point format " + std::to_string(format) +
+                        " is not 2 (IEEE 754; DEC VMS and IBM formats are not read)");
+  }
+  if (ascii_lines != 11) {
+    c.fail(id_line, "dataset 58b announces " + std::to_string(ascii_lines) +
+                        " ASCII lines, records 1-11 are 11");
+  }
+  Uff58Record r;
+  const DataForm d = parse_header(c, r);
+  const std::size_t size = d.dbl ? 8 : 4;
+  const std::size_t count = static_cast<std::size_t>(d.n) * (d.per_point() + (r.even ? 0 : 1));
+  if (bytes < 0 || static_cast<std::size_t>(bytes) != count * size) {
+    c.fail(id_line, "dataset 58b announces " + t[3] + " bytes, record 7 announces " +
+                        std::to_string(d.n) + " points (" + std::to_string(count * size) +
+                        " bytes)");
+  }
+  const std::size_t begin = starts[c.index()];
+  if (begin + count * size > text.size()) {
+    c.fail(c.line(), "file ends inside the binary data of dataset 58b (" +
+                         std::to_string(text.size() - begin) + " of " + t[3] + " bytes)");
+  }
+  const bool swap = (order == 1) != (std::endian::native == std::endian::little);
+  std::vector<double> values(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    unsigned char b[8];
+    std::memcpy(b, text.data() + begin + i * size, size);
+    if (swap) std::reverse(b, b + size);
+    double v = 0.0;
+    if (size == 8) {
+      std::memcpy(&v, b, 8);
+    } else {
+      float f = 0.0f;
+      std::memcpy(&f, b, 4);
+      v = f;
+    }
+    if (!std::isfinite(v)) {
+      c.fail(c.line(), "dataset 58b binary value " + std::to_string(i) + " is not finite");
+    }
+    values[i] = v;
+  }
+  fill(r, d, values);
+  records.push_back(std::move(r));
+  // The closing "    -1", on the line after the data (or right after it).
+  std::size_t pos = begin + count * size;
+  if (pos < text.size() && text[pos] == '\r') ++pos;
+  if (pos < text.size() && text[pos] == '\n') ++pos;
+  std::size_t end = text.find('\n', pos);
+  if (end == std::string::npos) end = text.size();
+  std::string closing = text.substr(pos, end - pos);
+  if (!closing.empty() && closing.back() == '\r') closing.pop_back();
+  if (!is_delimiter(closing)) {
+    c.fail(c.line(), "dataset 58b does not end with '    -1' after its " + t[3] +
+                         " bytes of binary data");
+  }
+  return std::min(end + 1, text.size());
+}
+
+// Datasets of text[offset..] until the end or a binary dataset; returns the offset to go on
+// from (text.size() at the end). `first_line`: line number of text[offset], advanced.
+std::size_t parse_segment(const std::string& text, std::size_t offset, int& first_line,
+                          const std::string& file, std::vector<Uff58Record>& records) {
+  const std::string segment = text.substr(offset);
+  std::vector<std::size_t> starts;
+  const std::vector<std::string> lines = split_lines(segment, &starts);
+  Cursor c(lines, file, first_line);
   while (!c.done()) {
     const int ln = c.line();
     const std::string l = c.next("a dataset");
     if (trim(l).empty()) continue;
     if (!is_delimiter(l)) c.fail(ln, "expected '    -1' opening a dataset, got '" + trim(l) + "'");
     const int id_line = c.line();
-    const std::string id = trim(field(c.next("a dataset number after '-1'"), 0, 6));
-    if (id == "58") {
+    const std::string id_text = c.next("a dataset number after '-1'");
+    const std::string id = trim(field(id_text, 0, 6));
+    const std::string id7 = trim(field(id_text, 0, 7));
+    if (id == "58" && id7 == "58") {
       records.push_back(parse_record(c));
       const int end = c.line();
       if (c.done() || !is_delimiter(c.next("'    -1'"))) {
         c.fail(end, "dataset 58 does not end with '    -1' after its data");
       }
-    } else if (id == "58b") {
-      c.fail(id_line, "binary dataset 58b is not supported (ASCII dataset 58 only)");
+    } else if (id7 == "58b" || id == "58b") {
+      const std::size_t next =
+          parse_binary_record(c, id_text, id_line, segment, starts, records);
+      first_line += static_cast<int>(std::count(segment.begin(), segment.begin() + next, '\n'));
+      return offset + next;
     } else {
       // Another dataset (units 164, header 151, geometry 15 ...): skipped to its end.
       while (true) {
@@ -282,6 +419,16 @@ std::vector<Uff58Record> parse_uff58(const std::string& text, const std::string&
       }
     }
   }
+  return text.size();
+}
+
+}  // namespace
+
+std::vector<Uff58Record> parse_uff58(const std::string& text, const std::string& file) {
+  std::vector<Uff58Record> records;
+  std::size_t offset = 0;
+  int line = 1;
+  while (offset < text.size()) offset = parse_segment(text, offset, line, file, records);
   return records;
 }
 

@@ -6,8 +6,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 
 namespace mowersim::io {
 namespace {
@@ -231,7 +236,10 @@ TEST(Uff58, MalformedRecordsFailWithFileAndLineAndReturnNothing) {
   EXPECT_THAT(error_of(valid_record() + "    -1\n    58\na\nb\n"),
               StartsWith("bad.uff:21: file ends inside dataset 58, expected ID line"));
   EXPECT_THAT(error_of(replace_line(valid_record(), 2, "   58b     1     2    11       1200")),
-              StartsWith("bad.uff:2: binary dataset 58b is not supported"));
+              StartsWith("bad.uff:2: dataset 58b announces 1200 bytes, record 7 announces 4 "
+                         "points (32 bytes)"));
+  EXPECT_THAT(error_of(replace_line(valid_record(), 2, "   58b     1     1    11         32")),
+              StartsWith("bad.uff:2: dataset 58b floating-point format 1 is not 2 (IEEE 754"));
   EXPECT_THAT(error_of("garbage\n"), StartsWith("bad.uff:1: expected '    -1' opening a dataset"));
   try {
     read_uff58(temp_path("does_not_exist.uff"));
@@ -240,6 +248,92 @@ TEST(Uff58, MalformedRecordsFailWithFileAndLineAndReturnNothing) {
     EXPECT_EQ(e.line(), 0);
     EXPECT_THAT(e.what(), HasSubstr("does_not_exist.uff:0: cannot open the file"));
   }
+}
+
+// Raw IEEE bytes of v in the given byte order (what a binary 58b writer puts in record 12).
+template <typename T>
+std::string raw(T v, bool little) {
+  char b[sizeof(T)];
+  std::memcpy(b, &v, sizeof(T));
+  if (little != (std::endian::native == std::endian::little)) std::reverse(b, b + sizeof(T));
+  return std::string(b, sizeof(T));
+}
+
+TEST(Uff58, BinaryDataset58bReadsBothByteOrdersPrecisionsAndAbscissaLayouts) {
+  // Written here in the conventions of pyuff and I-DEAS: the "58b" line
+  // (I6,1A1,I6,I6,I12,I12,I6,I6,I12,I12: byte order, IEEE = 2, 11 ASCII lines, bytes, 4 zeros),
+  // records 1-11 in ASCII, record 12 as raw reals in the ordinate's precision (an uneven
+  // abscissa interleaved, also in that precision), the closing -1 right after the data (first
+  // record) or on the next line (second); a dataset 151 header before them and an ASCII 58
+  // after, to show the reader keeps its place and its line numbers.
+  const std::vector<double> xu = {0.5, 1.25, 3.0};  // uneven abscissa, Hz
+  const std::vector<std::complex<double>> yc = {
+      {1.0 / 3.0, -2.0 / 7.0}, {std::numbers::pi, 1e-300}, {-6.02214076e23, 0.1}};
+  std::string complex_uneven;  // complex double, uneven, little endian
+  for (std::size_t i = 0; i < xu.size(); ++i) {
+    complex_uneven += raw(xu[i], true) + raw(yc[i].real(), true) + raw(yc[i].imag(), true);
+  }
+  const std::vector<float> yr = {1.5f, -0.1f, 3.0e-5f, 7.0f};
+  std::string real_even;  // real single, even, big endian
+  for (float v : yr) real_even += raw(v, false);
+  const std::string text =
+      "    -1\n   151\nmodel\ndescription\n    -1\n"                                      // 1-5
+      "    -1\n    58b     1     2          11          72     0     0           0           0\n"
+      "FRF P1\nNONE\nNONE\nNONE\nNONE\n"                                                     // 8-12
+      "    4         1    1         0 P1                 1   3 P2                 2   3\n"
+      "         6         3         0  0.00000E+00  0.00000E+00  0.00000E+00\n"
+      "        18    0    0    0 Frequency            Hz                  \n"
+      "         8    1    0    0 Displacement         m                   \n"
+      "        13    0    1    0 Force                N                   \n"
+      "         0    0    0    0 NONE                 NONE                \n" +
+      complex_uneven + "    -1\n" +
+      "    -1\n    58b     2     2          11          16     0     0           0           0\n"
+      "coherence\nNONE\nNONE\nNONE\nNONE\n"
+      "    6         2    1         0 P1                 1   3 P2                 2   3\n"
+      "         2         4         1  2.00000E+00  2.50000E-01  0.00000E+00\n"
+      "        18    0    0    0 Frequency            Hz                  \n"
+      "         0    0    0    0 Coherence            NONE                \n"
+      "         0    0    0    0 NONE                 NONE                \n"
+      "         0    0    0    0 NONE                 NONE                \n" +
+      real_even + "\n    -1\n" + valid_record();
+  const std::vector<Uff58Record> r = parse_uff58(text, "binary.uff");
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(r[0].id_lines[0], "FRF P1");
+  EXPECT_EQ(r[0].ordinate_type, UffOrdinate::complex_double);
+  EXPECT_FALSE(r[0].even);
+  EXPECT_EQ(r[0].response_entity, "P1");
+  EXPECT_EQ(r[0].ordinate.data_type, 8);
+  ASSERT_EQ(r[0].x.size(), 3u);
+  for (std::size_t i = 0; i < xu.size(); ++i) {
+    EXPECT_EQ(r[0].x[i], xu[i]);  // binary: the very bits written
+    EXPECT_EQ(r[0].y[i], yc[i]);
+  }
+  EXPECT_EQ(r[1].function_type, 6);
+  EXPECT_EQ(r[1].ordinate_type, UffOrdinate::real_single);
+  ASSERT_EQ(r[1].x.size(), 4u);
+  for (std::size_t i = 0; i < yr.size(); ++i) {
+    EXPECT_EQ(r[1].x[i], 2.0 + 0.25 * static_cast<double>(i));
+    EXPECT_EQ(r[1].y[i], std::complex<double>(yr[i], 0.0));
+  }
+  EXPECT_EQ(r[2].y[3], std::complex<double>(7.0, 8.0));
+  // Data cut short: the error names the line where the binary data starts.
+  const std::size_t cut = text.find(complex_uneven) + 40;
+  EXPECT_THAT(error_of(text.substr(0, cut)),
+              StartsWith("bad.uff:19: file ends inside the binary data of dataset 58b (40 of 72 "
+                         "bytes)"));
+  // A line after an ASCII dataset that follows the binary ones keeps its number: the third
+  // record's data-form line (line 9 of valid_record()) with a bad type.
+  const std::string bad_third = text.substr(0, text.size() - valid_record().size()) +
+                                replace_line(valid_record(), 9,
+                                             "         3         4         1  1.00000E+00  "
+                                             "1.00000E+00  0.00000E+00");
+  const std::string expected_line =
+      std::to_string(std::count(bad_third.begin(),
+                                bad_third.begin() + static_cast<std::ptrdiff_t>(
+                                                        text.size() - valid_record().size()),
+                                '\n') +
+                     9);
+  EXPECT_THAT(error_of(bad_third), StartsWith("bad.uff:" + expected_line + ": record 7"));
 }
 
 TEST(Uff58, WriterRefusesWhatTheFormatCannotHoldAndLeavesNoFile) {
