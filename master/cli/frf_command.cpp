@@ -9,8 +9,12 @@
 #include <stdexcept>
 
 #include "master/analysis/frf.hpp"
+#include "master/analysis/h1.hpp"
+#include "master/coupling/cosimulation.hpp"
 #include "master/coupling/fmu_subsystem.hpp"
+#include "master/coupling/named_output.hpp"
 #include "master/coupling/statics.hpp"
+#include "master/coupling/strong_coupling.hpp"
 #include "master/io/atomic_file.hpp"
 #include "master/io/uff58.hpp"
 #include "master/system/ssd_reader.hpp"
@@ -50,63 +54,152 @@ io::UffAxis ordinate_axis(analysis::FrfQuantity q) {
 double db(Complex h) { return 20.0 * std::log10(std::abs(h)); }
 double degrees(Complex h) { return std::arg(h) * 180.0 / M_PI; }
 
-// Magnitude (dB re 1 unit/N) over phase (degrees) against frequency, one colour per response.
-std::string svg(const std::vector<double>& f, const std::vector<std::vector<Complex>>& h,
-                const std::vector<std::string>& names, const std::string& title,
-                const std::string& unit) {
-  const double w = 900, panel = 260, left = 80, right = 150, top = 40, gap = 40, bottom = 50;
-  const double height = top + 2 * panel + gap + bottom;
-  double lo = 1e300, hi = -1e300;
-  for (const auto& c : h)
-    for (Complex v : c)
-      if (std::abs(v) > 0) lo = std::min(lo, db(v)), hi = std::max(hi, db(v));
-  if (!(hi > lo)) hi = lo + 1.0;
-  const double f0 = f.front(), f1 = f.back() > f0 ? f.back() : f0 + 1.0;
-  auto X = [&](double v) { return left + (w - left - right) * (v - f0) / (f1 - f0); };
-  auto Ym = [&](double v) { return top + panel * (hi - v) / (hi - lo); };
-  auto Yp = [&](double v) { return top + panel + gap + panel * (180.0 - v) / 360.0; };
-  static const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#17becf"};
-  std::ostringstream s;
-  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << height
-    << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' "
-       "fill='white'/>\n<text x='"
-    << left << "' y='22' font-size='14'>" << title << "</text>\n";
-  for (double y0 : {top, top + panel + gap}) {
-    s << "<rect x='" << left << "' y='" << y0 << "' width='" << w - left - right << "' height='"
-      << panel << "' fill='none' stroke='black'/>\n";
-  }
-  char label[48];
-  for (int i = 0; i <= 4; ++i) {
-    const double m = lo + (hi - lo) * i / 4.0, p = -180.0 + 90.0 * i, fv = f0 + (f1 - f0) * i / 4;
-    std::snprintf(label, sizeof label, "%.1f", m);
-    s << "<text x='" << left - 6 << "' y='" << Ym(m) + 4 << "' text-anchor='end'>" << label
-      << "</text>\n<text x='" << left - 6 << "' y='" << Yp(p) + 4 << "' text-anchor='end'>" << p
-      << "</text>\n";
-    std::snprintf(label, sizeof label, "%.4g", fv);
-    s << "<text x='" << X(fv) << "' y='" << height - bottom + 18 << "' text-anchor='middle'>"
-      << label << "</text>\n";
-  }
-  s << "<text x='" << (left + w - right) / 2 << "' y='" << height - 10
-    << "' text-anchor='middle'>frequency (Hz)</text>\n";
-  s << "<text x='18' y='" << top + panel / 2 << "' transform='rotate(-90 18 " << top + panel / 2
-    << ")' text-anchor='middle'>|H| (dB re 1 " << unit << ")</text>\n";
-  const double yp = top + 1.5 * panel + gap;
-  s << "<text x='18' y='" << yp << "' transform='rotate(-90 18 " << yp
-    << ")' text-anchor='middle'>phase (deg)</text>\n";
-  for (std::size_t c = 0; c < h.size(); ++c) {
-    const char* color = colors[c % 6];
-    s << "<polyline fill='none' stroke-width='1.2' stroke='" << color << "' points='";
-    for (std::size_t i = 0; i < f.size(); ++i) s << X(f[i]) << "," << Ym(db(h[c][i])) << " ";
-    s << "'/>\n";
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      s << "<circle r='1' fill='" << color << "' cx='" << X(f[i]) << "' cy='"
-        << Yp(degrees(h[c][i])) << "'/>";
+// One FRF (and, from the sweep, its coherence) per response probe, at `lines`.
+struct FrfResult {
+  std::vector<double> lines;                   // Hz
+  std::vector<std::vector<Complex>> curves;    // per response
+  std::vector<std::vector<double>> coherence;  // per response (sweep only)
+  std::string method_words;                    // for the summary line and the UFF ID line
+  int averages = 0;                            // sweep: H1 blocks
+};
+
+// The Shaker component joined to the probe `at` (component and port) by a joint, with the
+// parameters of its signal. Throws std::runtime_error naming the system and what is missing.
+struct ShakerAt {
+  int subsystem = -1;
+  std::string name;
+  double start_time = 0.0, signal_length = 0.0, f0 = 0.0, f1 = 0.0, armature_mass = 0.0;
+};
+
+ShakerAt find_shaker(const system::SystemSpec& spec, coupling::Assembly& a,
+                     const system::ProbeSpec& probe) {
+  std::vector<std::string> shakers;
+  const auto& subs = a.subsystems();
+  for (std::size_t s = 0; s < subs.size(); ++s) {
+    const auto* fmu = dynamic_cast<const coupling::FmuSubsystem*>(subs[s].get());
+    if (!fmu || fmu->description().model_name != "Shaker") continue;
+    shakers.push_back(subs[s]->name());
+    for (const auto& j : spec.joints) {
+      const bool ab = j.a.component == subs[s]->name() && j.b.component == probe.at.component &&
+                      j.b.port == probe.at.port;
+      const bool ba = j.b.component == subs[s]->name() && j.a.component == probe.at.component &&
+                      j.a.port == probe.at.port;
+      if (!ab && !ba) continue;
+      ShakerAt r;
+      r.subsystem = static_cast<int>(s);
+      r.name = subs[s]->name();
+      r.start_time = subs[s]->real_variable("start_time");
+      r.signal_length = subs[s]->real_variable("signal_length");
+      r.f0 = subs[s]->real_variable("start_frequency");
+      r.f1 = subs[s]->real_variable("stop_frequency");
+      r.armature_mass = subs[s]->real_variable("armature_mass");
+      if (!(r.armature_mass > 0.0)) {
+        throw std::runtime_error(
+            "--method sweep: Shaker '" + r.name + "' in " + spec.name +
+            " has armature_mass = 0 (a pure force source): a joint would hold " +
+            probe.at.component + "." + probe.at.port +
+            " still; give the armature its mass (docs/fmus.md, Shaker)");
+      }
+      return r;
     }
-    s << "\n<text x='" << w - right + 10 << "' y='" << top + 16 * (c + 1) << "' fill='" << color
-      << "'>" << names[c] << "</text>\n";
   }
-  s << "</svg>\n";
-  return s.str();
+  std::string known;
+  for (const auto& n : shakers) known += (known.empty() ? "" : ", ") + n;
+  throw std::runtime_error(
+      "--method sweep: system " + spec.name + " has no Shaker joined to " + probe.at.component +
+      "." + probe.at.port + " (the port of probe " + probe.name + ")" +
+      (shakers.empty() ? std::string(" and no Shaker at all")
+                       : " (Shakers: " + known + ", joined elsewhere)") +
+      "; add a Shaker component and a rod joint from its port armature to that port "
+      "(docs/frf.md)");
+}
+
+// Converts a mobility (the vibrometer's velocity over force) to `q` at f Hz.
+Complex from_mobility(Complex mobility, double f, analysis::FrfQuantity q) {
+  const Complex jw(0.0, 2.0 * M_PI * f);
+  switch (q) {
+    case analysis::FrfQuantity::receptance:
+      return mobility / jw;
+    case analysis::FrfQuantity::mobility:
+      return mobility;
+    case analysis::FrfQuantity::accelerance:
+      return mobility * jw;
+  }
+  return mobility;
+}
+
+// One time-domain run of the assembly from the equilibrium x0 with the Shaker's signal, then H1.
+FrfResult sweep_frf(const FrfOptions& o, coupling::Assembly& a, const ShakerAt& shaker,
+                    const Eigen::VectorXd& x0, const Eigen::VectorXd& lambda0,
+                    const std::vector<int>& outputs, analysis::FrfQuantity quantity) {
+  const double fs = 1.0 / o.step;
+  const double block_s = o.block_length * o.step;
+  // The signal's window, then one block of ring-down so the last lines get whole blocks.
+  const double stop = shaker.start_time + shaker.signal_length + block_s;
+  const long samples = std::lround(stop / o.step) + 1;
+  if (samples < o.block_length) {
+    std::ostringstream s;
+    s << "--block-length " << o.block_length << ": the run has only " << samples
+      << " samples (Shaker '" << shaker.name << "' signal of " << shaker.signal_length
+      << " s at --step " << o.step << " s)";
+    throw std::runtime_error(s.str());
+  }
+  const std::vector<coupling::NamedOutput> named{
+      coupling::named_output(a, shaker.name + "." + o.reference)};
+  std::vector<double> force;
+  std::vector<std::vector<double>> velocity(outputs.size());
+  force.reserve(samples);
+  for (auto& v : velocity) v.reserve(samples);
+  auto record = [&](const coupling::OutputSample& s) {
+    force.push_back(s.named[0]);
+    for (std::size_t k = 0; k < outputs.size(); ++k) velocity[k].push_back(s.probe_velocity[outputs[k]]);
+  };
+  if (o.coupling == "strong") {
+    coupling::StrongCoupling sc(a);
+    sc.initialize(0.0, x0);
+    record(sc.sample(named));
+    for (long k = 1; k < samples; ++k) {
+      sc.advance_to(k * o.step);
+      record(sc.sample(named));
+    }
+  } else {
+    coupling::CoSimulationOptions co;
+    co.step = o.step;
+    coupling::CoSimulation cs(a, co);
+    cs.initialize(0.0, x0, lambda0);
+    record(cs.sample(named));
+    for (long k = 1; k < samples; ++k) {
+      cs.step();
+      record(cs.sample(named));
+    }
+  }
+  const analysis::H1Estimate e =
+      analysis::h1_estimate(force, velocity, fs, {o.block_length, o.overlap});
+  FrfResult r;
+  r.averages = e.averages;
+  r.curves.resize(outputs.size());
+  r.coherence.resize(outputs.size());
+  for (std::size_t i = 0; i < e.frequency_hz.size(); ++i) {
+    const double f = e.frequency_hz[i];
+    if (f < o.fmin_hz - 1e-9 || f > o.fmax_hz + 1e-9) continue;
+    r.lines.push_back(f);
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+      r.curves[k].push_back(from_mobility(e.h[k][i], f, quantity));
+      r.coherence[k].push_back(e.coherence[k][i]);
+    }
+  }
+  if (r.lines.size() < 2) {
+    std::ostringstream s;
+    s << "--fmin " << o.fmin_hz << " --fmax " << o.fmax_hz << ": fewer than 2 lines of the sweep's "
+      << fs / o.block_length << " Hz spacing in the band";
+    throw std::runtime_error(s.str());
+  }
+  std::ostringstream w;
+  w << "sweep (" << o.coupling << " coupling, " << shaker.name << "." << o.reference << ", "
+    << stop << " s at " << fs << " Hz, H1 over " << e.averages << " Hann blocks of "
+    << o.block_length << ")";
+  r.method_words = w.str();
+  return r;
 }
 
 }  // namespace
@@ -114,9 +207,24 @@ std::string svg(const std::vector<double>& f, const std::vector<std::vector<Comp
 int run_frf(const FrfOptions& o) {
   check_input_file(o.ssd, "system file");
   check_output_folder(o.out);
-  if (o.method != "analytic") {
-    throw std::runtime_error("--method " + o.method +
-                             ": only 'analytic' is available (the sweep method is not built yet)");
+  const bool sweep = o.method == "sweep";
+  if (!sweep && o.method != "analytic") {
+    throw std::runtime_error("--method " + o.method + ": give 'analytic' or 'sweep'");
+  }
+  if (sweep && o.coupling != "strong" && o.coupling != "cosim") {
+    throw std::runtime_error("--coupling " + o.coupling + ": give 'strong' or 'cosim'");
+  }
+  if (sweep && o.reference != "force" && o.reference != "drive_force") {
+    throw std::runtime_error("--reference " + o.reference + ": give 'force' or 'drive_force'");
+  }
+  if (sweep && (!(o.step > 0.0) || !std::isfinite(o.step))) {
+    throw std::runtime_error("--step must be positive, got " + std::to_string(o.step) + " s");
+  }
+  if (sweep && (o.block_length < 8 || !(o.overlap >= 0.0 && o.overlap < 1.0))) {
+    std::ostringstream s;
+    s << "--block-length must be >= 8 and --overlap in [0, 1), got " << o.block_length << " and "
+      << o.overlap;
+    throw std::runtime_error(s.str());
   }
   const analysis::FrfQuantity quantity = analysis::frf_quantity(o.quantity);
   if (!(o.resolution_hz > 0.0) || !std::isfinite(o.resolution_hz)) {
@@ -129,11 +237,15 @@ int run_frf(const FrfOptions& o) {
       << o.fmax_hz << " Hz";
     throw std::runtime_error(s.str());
   }
+  if (sweep && o.fmax_hz >= 0.5 / o.step) {
+    std::ostringstream s;
+    s << "--fmax " << o.fmax_hz << " Hz is not below the Nyquist frequency " << 0.5 / o.step
+      << " Hz of --step " << o.step << " s";
+    throw std::runtime_error(s.str());
+  }
   const int count =
       static_cast<int>(std::floor((o.fmax_hz - o.fmin_hz) / o.resolution_hz + 1e-9)) + 1;
   if (count > 1000000) throw std::runtime_error("more than 1e6 lines: raise --resolution");
-  std::vector<double> lines(count);
-  for (int i = 0; i < count; ++i) lines[i] = o.fmin_hz + i * o.resolution_hz;
 
   const system::SystemSpec spec = system::read_ssd(o.ssd);
   std::vector<std::unique_ptr<coupling::Subsystem>> subsystems;
@@ -157,29 +269,49 @@ int run_frf(const FrfOptions& o) {
   for (const auto& name : o.outputs) outputs.push_back(probe_index(name, "--outputs"));
   if (outputs.empty())
     for (int i = 0; i < static_cast<int>(probes.size()); ++i) outputs.push_back(i);
+  ShakerAt shaker;
+  if (sweep) shaker = find_shaker(spec, a, spec.probes[input]);
 
   const auto eq = coupling::solve_static_equilibrium(a, a.start_states());
-  coupling::Descriptor d = coupling::linearize(a, 0.0, eq.x, eq.lambda);
-  // Only the input column is needed.
-  d.b = coupling::SparseMatrix(d.b.col(input));
-  d.input_names = {d.input_names[input]};
-  const auto start = std::chrono::steady_clock::now();
-  const analysis::FrfSolver solver =
-      o.solver == "sparse_lu" ? analysis::FrfSolver::sparse_lu : analysis::FrfSolver::hessenberg;
-  const analysis::FrfSet frf = analytic_frf(d, lines, quantity, solver);
+  FrfResult result;
+  int num_states = 0, num_multipliers = 0;
+  auto start = std::chrono::steady_clock::now();  // sweep: the run and H1
+  if (sweep) {
+    if (shaker.f0 > o.fmin_hz || shaker.f1 < o.fmax_hz) {
+      std::fprintf(stderr,
+                   "mowersim: warning: Shaker '%s' sweeps %g .. %g Hz, the band is %g .. %g Hz: "
+                   "lines outside the sweep have little input (see their coherence)\n",
+                   shaker.name.c_str(), shaker.f0, shaker.f1, o.fmin_hz, o.fmax_hz);
+    }
+    result = sweep_frf(o, a, shaker, eq.x, eq.lambda, outputs, quantity);
+    num_states = a.num_states();
+    num_multipliers = a.num_multipliers();
+  } else {
+    std::vector<double> lines(count);
+    for (int i = 0; i < count; ++i) lines[i] = o.fmin_hz + i * o.resolution_hz;
+    coupling::Descriptor d = coupling::linearize(a, 0.0, eq.x, eq.lambda);
+    // Only the input column is needed.
+    d.b = coupling::SparseMatrix(d.b.col(input));
+    d.input_names = {d.input_names[input]};
+    const analysis::FrfSolver solver = o.solver == "sparse_lu" ? analysis::FrfSolver::sparse_lu
+                                                               : analysis::FrfSolver::hessenberg;
+    start = std::chrono::steady_clock::now();  // the FRF's own time, after the linearization
+    const analysis::FrfSet frf = analytic_frf(d, lines, quantity, solver);
+    result.lines = lines;
+    for (int p : outputs) result.curves.push_back(frf.curve(p, 0));
+    result.method_words = "analytic (" + o.solver + ")";
+    num_states = d.num_states;
+    num_multipliers = d.num_multipliers;
+  }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
+  const std::vector<double>& lines = result.lines;
   std::vector<io::Uff58Record> records;
-  std::vector<std::vector<Complex>> curves;
-  std::vector<std::string> names;
-  for (std::size_t k = 0; k < outputs.size(); ++k) {
-    const int p = outputs[k];
+  auto header = [&](int p, int function_type, int id) {
     io::Uff58Record r;
-    r.id_lines = {to_string(quantity) + " " + probes[p] + " / " + probes[input],
-                  "mowersim frf --method analytic " + spec.name, "NONE", "NONE", "NONE"};
-    r.function_type = 4;
-    r.function_id = static_cast<int>(k) + 1;
+    r.function_type = function_type;
+    r.function_id = id;
     r.version = 1;
     r.response_entity = probes[p].substr(0, 10);
     r.response_node = p + 1;
@@ -187,52 +319,71 @@ int run_frf(const FrfOptions& o) {
     r.reference_entity = probes[input].substr(0, 10);
     r.reference_node = input + 1;
     r.reference_direction = uff_direction(spec.probes[input].direction);
-    r.ordinate_type = io::UffOrdinate::complex_double;
     r.even = true;
     r.abscissa = {18, 0, 0, 0, "Frequency", "Hz"};
-    r.ordinate = ordinate_axis(quantity);
-    r.denominator = {13, 0, 1, 0, "Force", "N"};
     r.z_axis = {0, 0, 0, 0, "NONE", "NONE"};
     r.x = lines;
-    r.y = frf.curve(p, 0);
-    curves.push_back(r.y);
-    names.push_back(probes[p]);
+    return r;
+  };
+  const std::string run_line = "mowersim frf --method " + o.method + " " + spec.name;
+  for (std::size_t k = 0; k < outputs.size(); ++k) {
+    const int p = outputs[k];
+    io::Uff58Record r = header(p, 4, static_cast<int>(k) + 1);
+    r.id_lines = {to_string(quantity) + " " + probes[p] + " / " + probes[input],
+                  run_line.substr(0, 80), "NONE", "NONE", "NONE"};
+    r.ordinate_type = io::UffOrdinate::complex_double;
+    r.ordinate = ordinate_axis(quantity);
+    r.denominator = {13, 0, 1, 0, "Force", "N"};
+    r.y = result.curves[k];
+    records.push_back(std::move(r));
+  }
+  // Coherence (function type 6), one record per response after the FRFs.
+  for (std::size_t k = 0; k < result.coherence.size(); ++k) {
+    const int p = outputs[k];
+    io::Uff58Record r = header(p, 6, static_cast<int>(outputs.size() + k) + 1);
+    r.id_lines = {"coherence " + probes[p] + " / " + probes[input], run_line.substr(0, 80),
+                  "NONE", "NONE", "NONE"};
+    r.ordinate_type = io::UffOrdinate::real_double;
+    r.ordinate = {0, 0, 0, 0, "Coherence", "NONE"};
+    r.denominator = {0, 0, 0, 0, "NONE", "NONE"};
+    r.y.assign(result.coherence[k].begin(), result.coherence[k].end());
     records.push_back(std::move(r));
   }
   std::ostringstream csv;
   csv.precision(12);
   csv << "frequency_hz";
-  for (const auto& n : names) {
+  for (int p : outputs) {
+    const std::string& n = probes[p];
     csv << "," << n << "_re," << n << "_im," << n << "_mag_db," << n << "_phase_deg";
+    if (sweep) csv << "," << n << "_coherence";
   }
   csv << "\n";
   for (std::size_t i = 0; i < lines.size(); ++i) {
     csv << lines[i];
-    for (const auto& c : curves) {
-      csv << "," << c[i].real() << "," << c[i].imag() << "," << db(c[i]) << "," << degrees(c[i]);
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+      const Complex c = result.curves[k][i];
+      csv << "," << c.real() << "," << c.imag() << "," << db(c) << "," << degrees(c);
+      if (sweep) csv << "," << result.coherence[k][i];
     }
     csv << "\n";
   }
-  const std::string unit = analysis::frf_unit(quantity);
-  const std::string title = "analytic " + to_string(quantity) + " (" + unit + "), input " +
-                            probes[input] + ", " + spec.name;
   const std::string uff = io::format_uff58(records);
-  const std::string plot = svg(lines, curves, names, title, unit);
   io::write_file_atomically(o.out / "frf.uff", uff);
   io::write_file_atomically(o.out / "frf.csv", csv.str());
-  io::write_file_atomically(o.out / "frf.svg", plot);
+  // report hook
   std::printf(
-      "analytic %s of %zu responses to %s, %d lines %.4g .. %.4g Hz: %.3f s "
-      "(descriptor %d states, %d multipliers)\nwritten to %s (frf.uff, frf.csv, frf.svg)\n",
-      to_string(quantity).c_str(), outputs.size(), probes[input].c_str(), count, lines.front(),
-      lines.back(), seconds, d.num_states, d.num_multipliers, o.out.c_str());
+      "%s %s of %zu responses to %s, %zu lines %.4g .. %.4g Hz: %.3f s "
+      "(%d states, %d multipliers)\nwritten to %s (frf.uff, frf.csv)\n",
+      result.method_words.c_str(), to_string(quantity).c_str(), outputs.size(),
+      probes[input].c_str(), lines.size(), lines.front(), lines.back(), seconds, num_states,
+      num_multipliers, o.out.c_str());
   return 0;
 }
 
 void add_frf_command(CLI::App& app, FrfOptions& options, CLI::App*& cmd) {
   FrfOptions* o = &options;
   cmd = app.add_subcommand(
-      "frf", "Frequency response functions at the static equilibrium (UFF 58, CSV, plot)");
+      "frf", "Frequency response functions at the static equilibrium (UFF 58, CSV)");
   cmd->add_option("system", o->ssd, "System structure file (.ssd)")->required();
   cmd->add_option("--input", o->input, "Probe where the force acts (along its direction)")
       ->capture_default_str();
@@ -240,17 +391,35 @@ void add_frf_command(CLI::App& app, FrfOptions& options, CLI::App*& cmd) {
       ->delimiter(',');
   cmd->add_option("--fmin", o->fmin_hz, "Lowest line, Hz")->capture_default_str();
   cmd->add_option("--fmax", o->fmax_hz, "Highest line, Hz")->capture_default_str();
-  cmd->add_option("--resolution", o->resolution_hz, "Line spacing, Hz")->capture_default_str();
-  cmd->add_option("--method", o->method, "analytic: C (jw E - A)^-1 B of the linearized system")
-      ->check(CLI::IsMember({"analytic"}))
+  cmd->add_option("--resolution", o->resolution_hz, "Line spacing, Hz (analytic)")
+      ->capture_default_str();
+  cmd->add_option("--method", o->method,
+                  "analytic: C (jw E - A)^-1 B of the linearized system; sweep: a time-domain "
+                  "run with the system's Shaker, H1 with coherence")
+      ->check(CLI::IsMember({"analytic", "sweep"}))
       ->capture_default_str();
   cmd->add_option(
          "--solver", o->solver,
-         "hessenberg (one reduction, O(n^2) per line) or sparse_lu (one sparse LU per line)")
+         "analytic: hessenberg (one reduction, O(n^2) per line) or sparse_lu (one sparse LU per "
+         "line)")
       ->check(CLI::IsMember({"hessenberg", "sparse_lu"}))
       ->capture_default_str();
   cmd->add_option("--quantity", o->quantity, "receptance, mobility or accelerance")
       ->check(CLI::IsMember({"receptance", "mobility", "accelerance"}))
+      ->capture_default_str();
+  cmd->add_option("--coupling", o->coupling, "sweep: strong (IDA + KLU) or cosim")
+      ->check(CLI::IsMember({"strong", "cosim"}))
+      ->capture_default_str();
+  cmd->add_option("--step", o->step, "sweep: sampling interval (co-simulation macro step), s")
+      ->capture_default_str();
+  cmd->add_option("--block-length", o->block_length,
+                  "sweep: samples per H1 block (lines every 1 / (block-length step) Hz)")
+      ->capture_default_str();
+  cmd->add_option("--overlap", o->overlap, "sweep: overlap of consecutive H1 blocks, 0 .. <1")
+      ->capture_default_str();
+  cmd->add_option("--reference", o->reference,
+                  "sweep: force (the Shaker's force cell) or drive_force (its coil force)")
+      ->check(CLI::IsMember({"force", "drive_force"}))
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
 }

@@ -1,6 +1,6 @@
 // `mowersim frf`: frequency response functions of a system at its static equilibrium, written
-// as a test lab exchanges them (docs/frf.md, docs/cli.md). Only the analytic method exists so
-// far; the sweep (a time-domain run with the Shaker FMU and the H1 estimator) is the next step.
+// as a test lab exchanges them (docs/frf.md, docs/cli.md): analytic (the linearized system) or
+// sweep (a time-domain run with the system's Shaker FMU and the H1 estimator).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -16,17 +16,30 @@ struct FrfOptions {
   std::vector<std::string> outputs;      // response probes; empty: every probe
   double fmin_hz = 1.0, fmax_hz = 50.0;  // band
   double resolution_hz = 0.05;           // line spacing (E13.5 holds it exactly in UFF)
-  std::string method = "analytic";
+  std::string method = "analytic";    // analytic | sweep
   std::string solver = "hessenberg";  // hessenberg | sparse_lu (master/analysis/frf.hpp)
   std::string quantity = "mobility";  // receptance | mobility | accelerance
   std::filesystem::path out = "out/frf";
+  // --- sweep only (docs/frf.md, "The sweep method") ---
+  std::string coupling = "strong";  // strong | cosim
+  double step = 1e-3;               // s: sampling interval (and the co-simulation's macro step)
+  int block_length = 8000;          // samples per H1 block: lines every 1 / (block_length step)
+  double overlap = 0.5;             // fraction shared by consecutive blocks
+  // force: the Shaker's force cell (the structure's FRF); drive_force: its coil force (the FRF
+  // of structure and armature together).
+  std::string reference = "force";
 };
 
-// Static equilibrium, linearization, H(jw) at the lines f_min, f_min + df, ... <= f_max, and
-// <out>/frf.uff (UFF 58, one record per response), <out>/frf.csv, <out>/frf.svg (magnitude in
-// dB and phase per response), each written atomically after everything is computed. Prints a
-// summary with the time the FRF took. Returns 0. Throws std::runtime_error naming the option
-// or probe for an unknown probe, a bad band or resolution, a method other than analytic.
+// Static equilibrium, then
+// - analytic: linearization, H(jw) at the lines f_min, f_min + df, ... <= f_max;
+// - sweep: one time-domain run from the equilibrium (the Shaker joined at the --input probe's
+//   port drives it; --coupling), the force (--reference) and the probes' velocities sampled
+//   every --step, H1 with coherence at the lines k / (block_length step) in [f_min, f_max];
+// and <out>/frf.uff (UFF 58, one record per response; sweep: a coherence record each too) and
+// <out>/frf.csv, each written atomically after everything is computed. Prints a summary with
+// the time the FRF took. Returns 0. Throws std::runtime_error naming the option or probe for an
+// unknown probe, a bad band, resolution, step or block, a sweep on a system without a Shaker
+// joined at the input probe's port, or a massless one.
 int run_frf(const FrfOptions& options);
 
 // Adds the subcommand `frf` to `app`, its options bound to `options` (main.cpp runs run_frf
