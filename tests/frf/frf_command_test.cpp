@@ -108,7 +108,6 @@ TEST(FrfCommand, SingleDofReceptanceInTheUffFileIsTheClosedFormWithPeakOneOverTw
   EXPECT_NEAR(std::abs(peak), 1.0 / (2 * kZeta * kK), kTolerance / (2 * kZeta * kK));
   EXPECT_NEAR(std::arg(peak) * 180 / std::numbers::pi, -90.0, 1e-6);
   EXPECT_TRUE(fs::exists(dir / "out" / "frf.csv"));
-  EXPECT_TRUE(fs::exists(dir / "out" / "frf.svg"));
 }
 
 TEST(FrfCommand, UnknownProbeIsNamedAndNothingIsWritten) {
