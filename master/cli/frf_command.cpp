@@ -173,6 +173,14 @@ FrfResult sweep_frf(const FrfOptions& o, coupling::Assembly& a, const ShakerAt& 
       record(cs.sample(named));
     }
   }
+  // Pre-trigger: half a block before the signal starts, so that the sweep's first frequencies
+  // fall in the middle of a Hann block, not on the window's rising edge (where the window's
+  // slope against the moving frequency of the sweep biases them: +5 degrees at 4 Hz on the
+  // single DOF without it). The system is at rest in its static equilibrium before the run
+  // starts, so these samples are the first sample repeated: exact, not simulated.
+  const std::size_t pre = static_cast<std::size_t>(o.block_length / 2);
+  force.insert(force.begin(), pre, force.front());
+  for (auto& v : velocity) v.insert(v.begin(), pre, v.front());
   const analysis::H1Estimate e =
       analysis::h1_estimate(force, velocity, fs, {o.block_length, o.overlap});
   FrfResult r;
@@ -196,8 +204,8 @@ FrfResult sweep_frf(const FrfOptions& o, coupling::Assembly& a, const ShakerAt& 
   }
   std::ostringstream w;
   w << "sweep (" << o.coupling << " coupling, " << shaker.name << "." << o.reference << ", "
-    << stop << " s at " << fs << " Hz, H1 over " << e.averages << " Hann blocks of "
-    << o.block_length << ")";
+    << stop << " s at " << fs << " Hz and " << pre * o.step << " s pre-trigger, H1 over "
+    << e.averages << " Hann blocks of " << o.block_length << ")";
   r.method_words = w.str();
   return r;
 }

@@ -24,7 +24,7 @@ struct FrfOptions {
   std::string coupling = "strong";  // strong | cosim
   double step = 1e-3;               // s: sampling interval (and the co-simulation's macro step)
   int block_length = 8000;          // samples per H1 block: lines every 1 / (block_length step)
-  double overlap = 0.5;             // fraction shared by consecutive blocks
+  double overlap = 0.75;            // fraction shared by consecutive blocks
   // force: the Shaker's force cell (the structure's FRF); drive_force: its coil force (the FRF
   // of structure and armature together).
   std::string reference = "force";
