@@ -1,4 +1,3 @@
-#include "master/cli/checks.hpp"
 #include "master/cli/frf_command.hpp"
 
 #include <chrono>
@@ -10,6 +9,7 @@
 
 #include "master/analysis/frf.hpp"
 #include "master/analysis/h1.hpp"
+#include "master/cli/checks.hpp"
 #include "master/coupling/cosimulation.hpp"
 #include "master/coupling/fmu_subsystem.hpp"
 #include "master/coupling/named_output.hpp"
@@ -152,7 +152,8 @@ FrfResult sweep_frf(const FrfOptions& o, coupling::Assembly& a, const ShakerAt& 
   for (auto& v : velocity) v.reserve(samples);
   auto record = [&](const coupling::OutputSample& s) {
     force.push_back(s.named[0]);
-    for (std::size_t k = 0; k < outputs.size(); ++k) velocity[k].push_back(s.probe_velocity[outputs[k]]);
+    for (std::size_t k = 0; k < outputs.size(); ++k)
+      velocity[k].push_back(s.probe_velocity[outputs[k]]);
   };
   if (o.coupling == "strong") {
     coupling::StrongCoupling sc(a);
@@ -203,9 +204,9 @@ FrfResult sweep_frf(const FrfOptions& o, coupling::Assembly& a, const ShakerAt& 
     throw std::runtime_error(s.str());
   }
   std::ostringstream w;
-  w << "sweep (" << o.coupling << " coupling, " << shaker.name << "." << o.reference << ", "
-    << stop << " s at " << fs << " Hz and " << pre * o.step << " s pre-trigger, H1 over "
-    << e.averages << " Hann blocks of " << o.block_length << ")";
+  w << "sweep (" << o.coupling << " coupling, " << shaker.name << "." << o.reference << ", " << stop
+    << " s at " << fs << " Hz and " << pre * o.step << " s pre-trigger, H1 over " << e.averages
+    << " Hann blocks of " << o.block_length << ")";
   r.method_words = w.str();
   return r;
 }
@@ -301,8 +302,8 @@ int run_frf(const FrfOptions& o) {
     // Only the input column is needed.
     d.b = coupling::SparseMatrix(d.b.col(input));
     d.input_names = {d.input_names[input]};
-    const analysis::FrfSolver solver = o.solver == "sparse_lu" ? analysis::FrfSolver::sparse_lu
-                                                               : analysis::FrfSolver::hessenberg;
+    const analysis::FrfSolver solver =
+        o.solver == "sparse_lu" ? analysis::FrfSolver::sparse_lu : analysis::FrfSolver::hessenberg;
     start = std::chrono::steady_clock::now();  // the FRF's own time, after the linearization
     const analysis::FrfSet frf = analytic_frf(d, lines, quantity, solver);
     result.lines = lines;
@@ -349,8 +350,8 @@ int run_frf(const FrfOptions& o) {
   for (std::size_t k = 0; k < result.coherence.size(); ++k) {
     const int p = outputs[k];
     io::Uff58Record r = header(p, 6, static_cast<int>(outputs.size() + k) + 1);
-    r.id_lines = {"coherence " + probes[p] + " / " + probes[input], run_line.substr(0, 80),
-                  "NONE", "NONE", "NONE"};
+    r.id_lines = {"coherence " + probes[p] + " / " + probes[input], run_line.substr(0, 80), "NONE",
+                  "NONE", "NONE"};
     r.ordinate_type = io::UffOrdinate::real_double;
     r.ordinate = {0, 0, 0, 0, "Coherence", "NONE"};
     r.denominator = {0, 0, 0, 0, "NONE", "NONE"};
@@ -390,8 +391,8 @@ int run_frf(const FrfOptions& o) {
 
 void add_frf_command(CLI::App& app, FrfOptions& options, CLI::App*& cmd) {
   FrfOptions* o = &options;
-  cmd = app.add_subcommand(
-      "frf", "Frequency response functions at the static equilibrium (UFF 58, CSV)");
+  cmd = app.add_subcommand("frf",
+                           "Frequency response functions at the static equilibrium (UFF 58, CSV)");
   cmd->add_option("system", o->ssd, "System structure file (.ssd)")->required();
   cmd->add_option("--input", o->input, "Probe where the force acts (along its direction)")
       ->capture_default_str();

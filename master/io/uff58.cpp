@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstdint>
-#include <cstring>
 #include <cmath>
 #include <cstdarg>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -73,7 +73,7 @@ class Cursor {
       : lines_(lines), file_(std::move(file)), first_(first_line) {}
   bool done() const { return i_ >= lines_.size(); }
   int line() const { return static_cast<int>(i_) + first_; }  // number of the next line
-  std::size_t index() const { return i_; }  // index of the next line in `lines`
+  std::size_t index() const { return i_; }                    // index of the next line in `lines`
   const std::string& peek() const { return lines_[i_]; }
   const std::string& next(const char* what) {
     if (done()) fail(line(), std::string("file ends inside dataset 58, expected ") + what);
@@ -377,8 +377,8 @@ std::size_t parse_binary_record(Cursor& c, const std::string& id_text, int id_li
   std::string closing = text.substr(pos, end - pos);
   if (!closing.empty() && closing.back() == '\r') closing.pop_back();
   if (!is_delimiter(closing)) {
-    c.fail(c.line(), "dataset 58b does not end with '    -1' after its " + t[3] +
-                         " bytes of binary data");
+    c.fail(c.line(),
+           "dataset 58b does not end with '    -1' after its " + t[3] + " bytes of binary data");
   }
   return std::min(end + 1, text.size());
 }
@@ -407,8 +407,7 @@ std::size_t parse_segment(const std::string& text, std::size_t offset, int& firs
         c.fail(end, "dataset 58 does not end with '    -1' after its data");
       }
     } else if (id7 == "58b" || id == "58b") {
-      const std::size_t next =
-          parse_binary_record(c, id_text, id_line, segment, starts, records);
+      const std::size_t next = parse_binary_record(c, id_text, id_line, segment, starts, records);
       first_line += static_cast<int>(std::count(segment.begin(), segment.begin() + next, '\n'));
       return offset + next;
     } else {

@@ -79,9 +79,10 @@ struct Sweep {
 
 Sweep sweep(const fs::path& ssd, const fs::path& out, const std::string& coupling,
             const std::string& reference) {
-  run({"frf", ssd.string(), "--method", "sweep", "--coupling", coupling, "--reference", reference,
-       "--input", "P2", "--outputs", "P2", "--fmin", "4", "--fmax", "20", "--quantity",
-       "receptance", "--out", out.string()});
+  run({"frf",       ssd.string(),  "--method",   "sweep",   "--coupling",
+       coupling,    "--reference", reference,    "--input", "P2",
+       "--outputs", "P2",          "--fmin",     "4",       "--fmax",
+       "20",        "--quantity",  "receptance", "--out",   out.string()});
   const std::vector<io::Uff58Record> r = io::read_uff58(out / "frf.uff");
   EXPECT_EQ(r.size(), 2u);
   return {r.at(0), r.at(1)};
@@ -104,7 +105,7 @@ TEST(FrfSweep, ExampleAnalyticReceptanceIsTheClosedFormOfBodyAndArmature) {
        "30", "--resolution", "0.05", "--quantity", "receptance", "--solver", "sparse_lu", "--out",
        (dir / "out").string()});
   const auto r = io::read_uff58(dir / "out" / "frf.uff");
-  ASSERT_EQ(r.size(), 2u);  // no coherence from the analytic method
+  ASSERT_EQ(r.size(), 2u);              // no coherence from the analytic method
   constexpr double kTolerance = 1e-10;  // 13 digits in the file, LU to ~1e-13
   const double m = kBodyMass + kArmatureMass, k = kK + kSuspensionK, c = kC + kSuspensionC;
   for (const auto& rec : r) {

@@ -277,9 +277,9 @@ TEST(Uff58, BinaryDataset58bReadsBothByteOrdersPrecisionsAndAbscissaLayouts) {
   std::string real_even;  // real single, even, big endian
   for (float v : yr) real_even += raw(v, false);
   const std::string text =
-      "    -1\n   151\nmodel\ndescription\n    -1\n"                                      // 1-5
+      "    -1\n   151\nmodel\ndescription\n    -1\n"  // 1-5
       "    -1\n    58b     1     2          11          72     0     0           0           0\n"
-      "FRF P1\nNONE\nNONE\nNONE\nNONE\n"                                                     // 8-12
+      "FRF P1\nNONE\nNONE\nNONE\nNONE\n"  // 8-12
       "    4         1    1         0 P1                 1   3 P2                 2   3\n"
       "         6         3         0  0.00000E+00  0.00000E+00  0.00000E+00\n"
       "        18    0    0    0 Frequency            Hz                  \n"
@@ -327,12 +327,12 @@ TEST(Uff58, BinaryDataset58bReadsBothByteOrdersPrecisionsAndAbscissaLayouts) {
                                 replace_line(valid_record(), 9,
                                              "         3         4         1  1.00000E+00  "
                                              "1.00000E+00  0.00000E+00");
-  const std::string expected_line =
-      std::to_string(std::count(bad_third.begin(),
-                                bad_third.begin() + static_cast<std::ptrdiff_t>(
-                                                        text.size() - valid_record().size()),
-                                '\n') +
-                     9);
+  const std::string expected_line = std::to_string(
+      std::count(
+          bad_third.begin(),
+          bad_third.begin() + static_cast<std::ptrdiff_t>(text.size() - valid_record().size()),
+          '\n') +
+      9);
   EXPECT_THAT(error_of(bad_third), StartsWith("bad.uff:" + expected_line + ": record 7"));
 }
 
