@@ -6,7 +6,8 @@
 # are copied to a scratch folder, FMU paths made absolute, and a Shaker (0.2 kg armature on
 # 1 kN/m, 2 N s/m) added 0.1 m below P2 (longeron_right.n46, x = 46/48 of 1.58 m) with a rod.
 # Usage: bench/frf_sweep_bench.sh [BUILD] [COUPLINGS]   (COUPLINGS default "strong cosim";
-# a timeout per run in seconds from FRF_BENCH_TIMEOUT, default 7200)
+# a timeout per run in seconds from FRF_BENCH_TIMEOUT, default 7200; FRF_BENCH_OUT=DIR keeps
+# each run's frf.uff and frf.csv in DIR/<run>, else they are removed)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -15,6 +16,7 @@ couplings=${2:-strong cosim}
 limit=${FRF_BENCH_TIMEOUT:-7200}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+keep=${FRF_BENCH_OUT:-$work}
 cp vehicles/mtr122/mtr122.ssv vehicles/mtr122/mtr122_calibrated.ssv "$work/"
 sed -e "s|\.\./\.\./build/fmus/|$build/fmus/|g" \
     -e 's|</ssd:Elements>|  <ssd:Component name="shaker" type="application/x-fmu-sharedlibrary" source="'"$build"'/fmus/Shaker.fmu"/>\n    </ssd:Elements>|' \
@@ -41,7 +43,7 @@ run() {  # run LABEL ARGS...
   local label=$1
   shift
   if timeout "$limit" /usr/bin/time -v -o "$work/time" "$build/bin/mowersim" frf "$work/mtr122_shaker.ssd" \
-      --input P2 --outputs P1,P2,P3,P4,P5,P6 --fmin 1 --fmax 50 "$@" --out "$work/$label" > "$work/log" 2>&1; then
+      --input P2 --outputs P1,P2,P3,P4,P5,P6 --fmin 1 --fmax 50 "$@" --out "$keep/$label" > "$work/log" 2>&1; then
     printf '%-24s %10s s wall %8.1f MB peak   %s\n' "$label" \
       "$(grep 'Elapsed (wall' "$work/time" | awk '{print $NF}')" \
       "$(awk '/Maximum resident/{print $NF/1024}' "$work/time")" "$(head -1 "$work/log")"
