@@ -49,6 +49,10 @@ void TimoshenkoBeamModel::declare(core::VariableTable& t) {
     descriptions.push_back("node n" + std::to_string(n));
   }
   declare_structure(t, names, units, ports_, descriptions, /*may_damp=*/true);
+  // Last, so that the value references of the variables above stay as they were.
+  t.parameter("shear_modulus", shear_modulus_, "Pa",
+              "Shear modulus G of the torsion and shear terms when it is given apart from E "
+              "(an effective E for bending); 0: G = E / (2 (1 + nu))");
 }
 
 void TimoshenkoBeamModel::setup(const core::ModelContext&) {
@@ -60,6 +64,7 @@ void TimoshenkoBeamModel::setup(const core::ModelContext&) {
   p.material.youngs_modulus = youngs_modulus_;
   p.material.poisson_ratio = poissons_ratio_;
   p.material.density = density_;
+  p.material.shear_modulus_value = shear_modulus_;
   p.rayleigh_alpha = rayleigh_alpha_;
   p.rayleigh_beta = rayleigh_beta_;
   core::StructuralModel s;

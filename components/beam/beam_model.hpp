@@ -30,6 +30,7 @@ class TimoshenkoBeamModel : public core::LinearStructureModel {
   double youngs_modulus_ = 210e9;
   double poissons_ratio_ = 0.29;
   double density_ = 7850.0;
+  double shear_modulus_ = 0.0;  // 0: E / (2 (1 + nu))
   std::array<double, 3> start_{0.0, 0.0, 0.0};
   std::array<double, 3> axis_{1.0, 0.0, 0.0};
   std::array<double, 3> orientation_{0.0, 0.0, 1.0};

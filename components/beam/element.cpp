@@ -54,6 +54,10 @@ void validate(const Material& material) {
   if (!(material.density > 0.0) || !std::isfinite(material.density)) {
     throw_invalid(where, "density", material.density, "must be finite and > 0");
   }
+  if (!(material.shear_modulus_value >= 0.0) || !std::isfinite(material.shear_modulus_value)) {
+    throw_invalid(where, "shear_modulus", material.shear_modulus_value,
+                  "must be finite and >= 0 (0: E / (2 (1 + nu)))");
+  }
 }
 
 Eigen::Matrix3d local_axes(const Eigen::Vector3d& axis, const Eigen::Vector3d& orientation) {

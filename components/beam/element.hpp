@@ -33,16 +33,20 @@ namespace mowersim::beam {
 
 // Linear elastic isotropic material, SI units.
 struct Material {
-  double youngs_modulus = 0.0;  // E, Pa
-  double poisson_ratio = 0.0;   // nu, 1
-  double density = 0.0;         // rho, kg/m^3
+  double youngs_modulus = 0.0;       // E, Pa
+  double poisson_ratio = 0.0;        // nu, 1
+  double density = 0.0;              // rho, kg/m^3
+  double shear_modulus_value = 0.0;  // G, Pa, when given apart from E; 0: isotropic
 
-  // G = E / (2 (1 + nu)), Pa (isotropic elasticity).
-  double shear_modulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
+  // G = E / (2 (1 + nu)), Pa (isotropic elasticity), unless shear_modulus_value > 0.
+  double shear_modulus() const {
+    return shear_modulus_value > 0.0 ? shear_modulus_value
+                                     : youngs_modulus / (2.0 * (1.0 + poisson_ratio));
+  }
 };
 
-// Throws std::invalid_argument naming the parameter and value unless E > 0, 0 <= nu < 0.5 and
-// density > 0 (all finite).
+// Throws std::invalid_argument naming the parameter and value unless E > 0, 0 <= nu < 0.5,
+// density > 0 and shear_modulus_value >= 0 (all finite).
 void validate(const Material& material);
 
 using Matrix12d = Eigen::Matrix<double, 12, 12>;

@@ -125,6 +125,28 @@ TEST(TimoshenkoBeamElement, ShearParameterFollowsDefinition) {
               12 * 210e9 * s.iz / (s.shear_coefficient_y * g * s.area * l * l), 1e-14);
 }
 
+// A shear modulus given apart from E (an effective bending E, the MTR 122's rails) replaces
+// E / (2 (1 + nu)) in the torsion G J / L and in both shear parameters; E stays in the axial
+// and bending terms. Closed forms of the element, to rounding.
+TEST(TimoshenkoBeamElement, GivenShearModulusSetsTorsionAndShearTermsOnly) {
+  const SectionProperties s = tube();
+  Material m{54.6e9, 0.29, 7850.0};
+  m.shear_modulus_value = 81.4e9;
+  const double l = 0.033;
+  const TimoshenkoBeamElement element({0, 0, 0}, {l, 0, 0}, s, m);
+  EXPECT_DOUBLE_EQ(m.shear_modulus(), 81.4e9);
+  const Matrix12d k = element.local_stiffness();
+  EXPECT_NEAR(k(3, 3), 81.4e9 * s.torsion_constant / l, 1e-12 * k(3, 3));  // rx
+  EXPECT_NEAR(k(0, 0), 54.6e9 * s.area / l, 1e-12 * k(0, 0));              // ux
+  const double phi_z = 12 * 54.6e9 * s.iy / (s.shear_coefficient_z * 81.4e9 * s.area * l * l);
+  EXPECT_NEAR(element.shear_parameter_z(), phi_z, 1e-12 * phi_z);
+  // Bending uz: 12 E I / ((1 + Phi) L^3) (Przemieniecki).
+  EXPECT_NEAR(k(2, 2), 12 * 54.6e9 * s.iy / ((1 + phi_z) * l * l * l), 1e-12 * k(2, 2));
+  m.shear_modulus_value = -1.0;
+  EXPECT_THAT([&] { validate(m); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("shear_modulus = -1")));
+}
+
 TEST(TimoshenkoBeamElement, LocalAxesAreRightHandedAndFollowOrientation) {
   const Eigen::Matrix3d aligned = local_axes({2, 0, 0}, {0, 0, 1});
   EXPECT_LT((aligned - Eigen::Matrix3d::Identity()).norm(), 1e-15);
