@@ -81,6 +81,17 @@ mowersim_add_fmu(CraigBamptonPlate BINDING bindings/craig_bampton_plate.cpp LIBS
   RESOURCES_DIR ${MOWERSIM_PLATE_RESOURCE} RESOURCES_DEPENDS cb_plate_resource
     ${MOWERSIM_PLATE_RESOURCE}/metadata.json)
 
+# Plate FMUs with other resources (MOWERSIM_PLATE_VARIANTS, components/plate/CMakeLists.txt).
+foreach(variant ${MOWERSIM_PLATE_VARIANTS})
+  string(REPLACE "|" ";" parts "${variant}")
+  list(GET parts 0 name)
+  set(dir ${CMAKE_BINARY_DIR}/resources/${name})
+  mowersim_add_fmu(${name} BINDING bindings/craig_bampton_plate.cpp LIBS mowersim_cb_plate
+    DEFINITIONS MOWERSIM_PLATE_IDENTIFIER="${name}"
+    RESOURCES_DIR ${dir} RESOURCES_DEPENDS ${name}_resource ${dir}/metadata.json
+    NO_DESCRIPTION_CHECK)
+endforeach()
+
 # Beam FMUs with other element counts: -DMOWERSIM_EXTRA_BEAM_ELEMENTS="6;24" builds
 # build/fmus/TimoshenkoBeam6.fmu and TimoshenkoBeam24.fmu (docs/fmus.md).
 set(MOWERSIM_EXTRA_BEAM_ELEMENTS "" CACHE STRING "Element counts of extra TimoshenkoBeam FMUs")

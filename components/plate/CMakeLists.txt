@@ -39,6 +39,29 @@ add_custom_command(
   COMMENT "Reducing the MTR 122 central plate (Craig-Bampton)")
 add_custom_target(cb_plate_resource DEPENDS ${MOWERSIM_PLATE_RESOURCE}/metadata.json)
 
+# Variants for the MTR 122 vehicle (vehicles/mtr122, docs/vehicle.md): "NAME|mowersim_reduce
+# arguments separated by commas"; each resource is made in build/resources/NAME and packed into build/fmus/NAME.fmu
+# (fmus/CMakeLists.txt). 3 mm plate lying on the rails' top face (mid-surface 1.5 mm above
+# it), with the default 30 fixed-interface modes and with 60 (the vehicle's plate-mode
+# convergence).
+set(MOWERSIM_PLATE_VARIANTS
+  "CraigBamptonPlate3mm|--thickness,0.003,--z,0.3515"
+  "CraigBamptonPlate3mm60|--thickness,0.003,--z,0.3515,--modes,60"
+  CACHE INTERNAL "")
+foreach(variant ${MOWERSIM_PLATE_VARIANTS})
+  string(REPLACE "|" ";" parts "${variant}")
+  list(GET parts 0 name)
+  list(GET parts 1 arguments)
+  string(REPLACE "," ";" arguments "${arguments}")
+  set(dir ${CMAKE_BINARY_DIR}/resources/${name})
+  add_custom_command(
+    OUTPUT ${dir}/metadata.json ${dir}/M.mtx ${dir}/K.mtx
+    COMMAND mowersim_reduce --out ${dir} ${arguments}
+    DEPENDS mowersim_reduce
+    COMMENT "Reducing the MTR 122 central plate (${name})")
+  add_custom_target(${name}_resource DEPENDS ${dir}/metadata.json)
+endforeach()
+
 # Timing of the reduction (plain std::chrono; results in docs/plate.md).
 add_executable(plate_bench ${CMAKE_CURRENT_SOURCE_DIR}/../../bench/plate_bench.cpp)
 target_link_libraries(plate_bench PRIVATE mowersim_plate)
