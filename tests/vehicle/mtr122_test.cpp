@@ -1,6 +1,7 @@
 // The bundled MTR 122 (vehicles/mtr122, docs/vehicle.md) through the FMUs: its static
 // equilibrium carries the vehicle's mass, its modes below 50 Hz against the paper's Table 2, the
-// sparse solution against the dense one, and the convergence from 48 to 96 elements per longeron.
+// sparse solution against the dense one, and the convergence from 48 to 96 elements per longeron
+// and from 30 to 60 fixed-interface modes of the plate.
 // Release only (MOWERSIM_COMPONENT_TESTS): the dense check costs tens of seconds.
 #include <gtest/gtest.h>
 
@@ -31,11 +32,14 @@ double parameter(const system::SystemSpec& s, const std::string& component, cons
 }
 
 // The mass from the parameters: rigid bodies and wheels as given, the rails as rho A L of their
-// tube, the plate's 14.017 kg (docs/plate.md: the resource test checks it to 1e-9 kg).
+// tube, the plate's 14.017 kg at 4 mm (docs/plate.md: the resource test checks it to 1e-9 kg),
+// three quarters of it for the 3 mm variants (same mesh and density: the mass goes with t).
 double total_mass(const system::SystemSpec& s) {
-  double m = 14.017;
+  double m = 0.0;
   for (const auto& c : s.components) {
     const std::string kind = c.fmu.stem().string();
+    if (kind.rfind("CraigBamptonPlate", 0) == 0)
+      m += kind.rfind("CraigBamptonPlate3mm", 0) == 0 ? 14.017 * 3.0 / 4.0 : 14.017;
     if (kind == "RigidBody") m += parameter(s, c.name, "mass");
     if (kind == "Tire") m += parameter(s, c.name, "wheel_mass");
     if (kind.rfind("TimoshenkoBeam", 0) == 0) {
@@ -56,16 +60,14 @@ TEST(Mtr122, StaticEquilibriumCarriesTheWholeMassAtTheTires) {
   EXPECT_NEAR(s.total_weight_n, mass * 9.80665, 5e-4 * 9.80665);
 }
 
-// Table 2: the six mode types in the paper's order, against the FE column. Roll, heave, pitch
-// and bending (the calibration targets) meet the 5 %; the two torsion modes do not yet
-// (-14.3 % and +26.0 %, docs/vehicle.md): their bounds here are the measured state, to catch a
-// regression, not the goal.
+// Table 2: the six mode types in the paper's order, each within the 5 % of the FE column
+// (all six are calibration targets, docs/vehicle.md).
 TEST(Mtr122, TableTwoModesInThePapersOrderNearTheFeColumn) {
   const ModalSolution s = solve("mtr122.ssd");
   const ModalTable table = read_modal_table(kVehicles / "table2.csv");
   ASSERT_EQ(table.columns[0], "fe_hz");
   const std::vector<int> match = match_by_name(table.modes, s.modes);
-  const std::vector<double> tolerance{0.05, 0.05, 0.05, 0.05, 0.15, 0.27};
+  const std::vector<double> tolerance(table.modes.size(), 0.05);
   double previous = 0.0;
   for (std::size_t i = 0; i < table.modes.size(); ++i) {
     ASSERT_GE(match[i], 0) << table.modes[i] << " not found below 50 Hz";
@@ -101,23 +103,49 @@ TEST(Mtr122, SparseModesEqualTheDenseSolver) {
   for (std::size_t i = 0; i < d.size(); ++i) EXPECT_NEAR(sp[i], d[i], 1e-3 * d[i]) << "mode " << i;
 }
 
-// 96 elements per longeron instead of 48 (mtr122_e96.ssd: the same assumptions, node numbers
-// from the same positions). Measured changes (docs/vehicle.md): roll 0.05 %, heave 0.2 %, pitch
-// 0.03 %, bending 0.4 %, first torsion 1.0 % (the plate's weld joints move to the nearest node:
-// half an element, 16 mm with 48 and 8 mm with 96). The second torsion is not compared: with
-// 48 elements the mode near 43 Hz is named lateral_bending (clarity 0.51: lateral and torsional
-// deflection about equal) and the next torsion is at 47 Hz; with 96 it is named torsion.
-TEST(Mtr122, TableTwoModesConvergeFrom48To96ElementsPerLongeron) {
-  const ModalSolution a = solve("mtr122.ssd"), b = solve("mtr122_e96.ssd");
+// Largest relative change of the six Table 2 modes between two models (matched by name).
+std::vector<double> table_two_changes(const ModalSolution& a, const ModalSolution& b) {
   const ModalTable table = read_modal_table(kVehicles / "table2.csv");
   const std::vector<int> ma = match_by_name(table.modes, a.modes), mb = match_by_name(table.modes, b.modes);
-  const std::vector<double> tolerance{0.005, 0.005, 0.005, 0.005, 0.015};
-  for (std::size_t i = 0; i < tolerance.size(); ++i) {
-    ASSERT_GE(ma[i], 0);
-    ASSERT_GE(mb[i], 0) << table.modes[i] << " not found with 96 elements";
+  std::vector<double> change;
+  for (std::size_t i = 0; i < table.modes.size(); ++i) {
+    EXPECT_GE(ma[i], 0) << table.modes[i];
+    EXPECT_GE(mb[i], 0) << table.modes[i];
+    if (ma[i] < 0 || mb[i] < 0) return {};
     const double fa = a.modes[ma[i]].mode.natural_frequency_hz, fb = b.modes[mb[i]].mode.natural_frequency_hz;
-    EXPECT_NEAR(fb, fa, tolerance[i] * fa) << table.modes[i];
+    change.push_back(std::abs(fb / fa - 1.0));
   }
+  return change;
+}
+
+// The rails' mesh: 96 elements per longeron instead of 48 with every joint and probe at the
+// same position (mtr122_e96_s48.ssd). Measured < 1e-6 relative on all six (the Phi-exact
+// elements are exact for end loads; the consistent mass errs by (k h)^4 with k h < 0.2): the
+// bound 1e-4 is far below the 0.5 % and still above the measured change.
+TEST(Mtr122, TableTwoModesConvergeFrom48To96ElementsWithTheJointsInPlace) {
+  const std::vector<double> change = table_two_changes(solve("mtr122.ssd"), solve("mtr122_e96_s48.ssd"));
+  ASSERT_EQ(change.size(), 6u);
+  for (double c : change) EXPECT_LT(c, 1e-4);
+}
+
+// 96 elements with the joints snapped to the nearest node of the finer mesh (mtr122_e96.ssd):
+// the plate's welds move by up to 16 mm, so this changes the model, not only its mesh.
+// Measured (docs/vehicle.md): roll 0.01 %, heave 0.19 %, pitch 0.02 %, bending 0.51 %, torsion 1
+// 1.55 %, torsion 2 0.40 %. The bounds are that state: the first three and torsion 2 meet the
+// issue's 0.5 %, bending and torsion 1 do not (the weld positions, not the beam).
+TEST(Mtr122, TableTwoModesWithJointsAtTheNearestOf96NodesMoveAtMostTwoPercent) {
+  const std::vector<double> change = table_two_changes(solve("mtr122.ssd"), solve("mtr122_e96.ssd"));
+  ASSERT_EQ(change.size(), 6u);
+  const std::vector<double> tolerance{0.005, 0.005, 0.005, 0.0075, 0.02, 0.005};
+  for (std::size_t i = 0; i < change.size(); ++i) EXPECT_LT(change[i], tolerance[i]) << "mode " << i;
+}
+
+// More plate modes: 60 fixed-interface modes instead of 30 (mtr122_p60.ssd, the 60th at 1394 Hz
+// against 700 Hz). Measured < 3e-6 relative on every mode below 50 Hz; bound 1e-4.
+TEST(Mtr122, TableTwoModesConvergeFrom30To60PlateModes) {
+  const std::vector<double> change = table_two_changes(solve("mtr122.ssd"), solve("mtr122_p60.ssd"));
+  ASSERT_EQ(change.size(), 6u);
+  for (double c : change) EXPECT_LT(c, 1e-4);
 }
 
 }  // namespace

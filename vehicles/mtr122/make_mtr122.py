@@ -17,11 +17,13 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 
 # --- Longerons (decision 15 settled: 40 x 60 x 3 mm, the plate's layout) -------------------
 ELEMENTS = 48          # the paper's count; --elements N writes the variant mtr122_eN.* (convergence)
+PLATE_MODES = 30       # fixed-interface modes of the plate; --plate-modes 60: mtr122_p60.* (convergence)
 LENGTH = 1.58          # m: 48 elements of 32.9 mm (paper: "about 33 mm")
 RAIL_Y = 0.30          # m: axes at y = +-0.30 (docs/plate.md)
 RAIL_Z = 0.32          # m: axis height; the plate's mid-surface is at 0.352 (32 mm above)
 WIDTH, HEIGHT, WALL = 0.04, 0.06, 0.003
 RHO, E, NU = 7850.0, 2.1e11, 0.29
+G = E / (2 * (1 + NU))  # steel's shear modulus: the first guess of the rails' (calibrated) G
 DX = LENGTH / ELEMENTS
 AREA = WIDTH * HEIGHT - (WIDTH - 2 * WALL) * (HEIGHT - 2 * WALL)
 RAIL_MASS = RHO * AREA * LENGTH
@@ -31,8 +33,14 @@ STRUCT_BETA = 1e-4     # s: stiffness-proportional damping of steel frames (zeta
 BRACKET = LENGTH / 48  # m: length of a body's bracket on a rail (one element of the 48)
 
 
+STATIONS_ON_48 = False  # --stations-on-48: joints and probes at the 48-element model's nodes
+
+
 def node(x):
-    """Nearest longeron node to x (m)."""
+    """Nearest longeron node to x (m); with STATIONS_ON_48 the node at the position the
+    48-element model's nearest node has (mesh convergence with the joints where they were)."""
+    if STATIONS_ON_48:
+        return max(0, min(ELEMENTS, round(x / (LENGTH / 48)) * (ELEMENTS // 48)))
     return max(0, min(ELEMENTS, round(x / DX)))
 
 
@@ -63,14 +71,23 @@ BODIES = [
      "seat, seat frame and folded seat plate (paper sec. 2.1) above the rear axle"),
     ("steering_structure", 6.0, (0.85, 0.0, 0.80), (0.30, 0.40, 0.60), 0.70,
      "steering column, wheel and linkage in front of the seat"),
-    ("engine", 29.5, (1.16, 0.0, 0.354 + 0.327 / 2), (0.479, 0.411, 0.327), None,
+    ("engine", 29.5, (1.16, 0.0, 0.353 + 0.327 / 2), (0.479, 0.411, 0.327), None,
      "Briggs & Stratton INTEK 5-210 AVS, 29.5 kg dry, 479 x 411 x 327 mm box (paper), "
-     "inertia of the homogeneous box, standing on the plate's top face (z = 0.354 m)"),
-    ("steering_frame", 18.0, (1.35, 0.0, 0.62), (0.45, 0.60, 0.50), 1.54,
+     "inertia of the homogeneous box, standing on the plate's top face (z = 0.353 m)"),
+    ("steering_frame", 21.5, (1.35, 0.0, 0.62), (0.45, 0.60, 0.50), 1.54,
      "front U-beam, dashboard frame, fuel tank (with fuel), battery, hood and panels; it "
-     "carries the front axle's pivot"),
+     "carries the front axle's pivot. 21.5 kg: 18 kg and the 3.5 kg the 3 mm plate does not "
+     "have (the least known of the masses)"),
 ]
 PIVOT = (FRONT_X, 0.0, 0.28)  # front axle pivot, between the axle (0.203) and the rails
+
+# Bodies welded across the rails' ends (paper sec. 2.1: the rails "are connected by a U-shape
+# beam at the front end ... and by an L-shape beam at the rear end. All the connections are
+# obtained through welded joint"): a fixed joint at one node of each rail, no connecting rod.
+# One station per rail cannot make the body a rigid link along the rail (the paper's "fixed
+# constraints ... too much stiffness"); it makes the body a cross-member that ties the two
+# rails' rotations about their axes, the way a ladder frame's end cross-members do.
+WELDED = ("rear_plate", "steering_frame")
 
 
 def box_inertia(m, d):
@@ -82,7 +99,9 @@ def box_inertia(m, d):
 WELD_X = [0.84, 0.94, 1.02, 1.12, 1.20, 1.30, 1.38, 1.48]
 BOLTS = {"bolt_RR": (0.96, -0.16), "bolt_RL": (0.96, 0.16), "bolt_FR": (1.36, -0.16),
          "bolt_FL": (1.36, 0.16)}
-PLATE_Z = 0.352
+PLATE_T = 0.003       # m: 3 mm sheet, the rails' wall (docs/vehicle.md: why not 4 mm)
+PLATE_Z = 0.35 + PLATE_T / 2  # mid-surface: on the rails' top face (axis 0.32 + 0.03)
+PLATE_MASS = 14.017 * PLATE_T / 0.004  # kg: the 4 mm resource's 14.017 kg (docs/plate.md) x t
 
 # --- Probes: vertical, on the rails (docs/vehicle.md: why these points) ----------------------
 PROBES = [("P1", "longeron_left", 1.52), ("P2", "longeron_right", 1.52),
@@ -100,14 +119,29 @@ def comment(text):
 
 
 def main():
-    global ELEMENTS, DX
+    global ELEMENTS, DX, PLATE_MODES, STATIONS_ON_48
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--elements", type=int, default=48, help="elements per longeron")
+    parser.add_argument("--plate-modes", type=int, default=30, choices=(30, 60),
+                        help="fixed-interface modes of the plate (the FMUs built for the vehicle)")
+    parser.add_argument("--stations-on-48", action="store_true",
+                        help="joints and probes at the nodes the 48-element model uses "
+                             "(elements a multiple of 48; writes mtr122_eN_s48.*)")
     args = parser.parse_args()
     ELEMENTS = args.elements
+    STATIONS_ON_48 = args.stations_on_48
+    if STATIONS_ON_48 and ELEMENTS % 48:
+        parser.error("--stations-on-48 needs a multiple of 48 elements")
+    PLATE_MODES = args.plate_modes
     DX = LENGTH / ELEMENTS
     stem = "mtr122" if ELEMENTS == 48 else f"mtr122_e{ELEMENTS}"
+    if PLATE_MODES != 30:
+        stem += f"_p{PLATE_MODES}"
+    if STATIONS_ON_48 and ELEMENTS != 48:
+        stem += "_s48"
     beam_fmu = "TimoshenkoBeam" if ELEMENTS == 48 else f"TimoshenkoBeam{ELEMENTS}"
+    # The plate FMUs of this vehicle: components/plate/CMakeLists.txt, MOWERSIM_PLATE_VARIANTS.
+    plate_fmu = "CraigBamptonPlate3mm" + ("" if PLATE_MODES == 30 else str(PLATE_MODES))
     ssv, joints = [], []
     # Longerons.
     for side, y in (("left", RAIL_Y), ("right", -RAIL_Y)):
@@ -116,15 +150,19 @@ def main():
             f"{c}: steel rectangular tube {WIDTH*1e3:.0f} x {HEIGHT*1e3:.0f} x {WALL*1e3:.0f} mm "
             f"(decision 15), {LENGTH} m from the rear end, axis at y = {y:+.2f} m, z = {RAIL_Z} m; "
             f"{ELEMENTS} elements of {DX*1e3:.1f} mm; mass {RAIL_MASS:.3f} kg. Rayleigh beta "
-            f"{STRUCT_BETA} s: about 1 % damping at 30 Hz, what welded steel frames show"))
+            f"{STRUCT_BETA} s: about 1 % damping at 30 Hz, what welded steel frames show. "
+            f"youngs_modulus and shear_modulus: steel's here (first guesses), effective values "
+            f"calibrated in mtr122_calibrated.ssv: E for the frame's bending, G apart from it for "
+            f"the closed tube's St Venant torsion (docs/vehicle.md)"))
         for n, v, u in (("length", LENGTH, "m"), ("width", WIDTH, "m"), ("height", HEIGHT, "m"),
                         ("wall_thickness", WALL, "m"), ("youngs_modulus", E, "Pa"),
                         ("poissons_ratio", NU, "1"), ("density", RHO, "kg/m3"),
                         ("start_x", 0.0, "m"), ("start_y", y, "m"), ("start_z", RAIL_Z, "m"),
-                        ("rayleigh_beta", STRUCT_BETA, "s")):
+                        ("rayleigh_beta", STRUCT_BETA, "s"), ("shear_modulus", G, "Pa")):
             ssv.append(real(f"{c}.{n}", v, u))
-    ssv.append(comment(f"plate: the CraigBamptonPlate resource (docs/plate.md, 14.0 kg, 4 mm), "
-                       f"same damping as the rails"))
+    ssv.append(comment(f"plate: the CraigBamptonPlate geometry (docs/plate.md) in {PLATE_T*1e3:.0f} mm "
+                       f"sheet ({PLATE_MASS:.3f} kg, {PLATE_MODES} fixed-interface modes; FMU "
+                       f"{plate_fmu}), same damping as the rails"))
     ssv.append(real("plate.rayleigh_beta", STRUCT_BETA, "s"))
 
     # Rigid bodies.
@@ -148,10 +186,13 @@ def main():
             # rail's axial stretch over that element to the body (a near-redundant constraint).
             i = node(stations)
             j = node(node_x(i) + BRACKET)
+            welded = name in WELDED
             for side, y in (("left", RAIL_Y), ("right", -RAIL_Y)):
-                ports.append((f"longeron_{side}.n{i}", (node_x(i), y, RAIL_Z), "spherical"))
+                ports.append((f"longeron_{side}.n{i}", (node_x(i), y, RAIL_Z),
+                              "fixed" if welded else "spherical"))
             for side, y in (("left", RAIL_Y), ("right", -RAIL_Y)):
-                ports.append((f"longeron_{side}.n{j}", (node_x(j), y, RAIL_Z - 0.06), "rod"))
+                if not welded:
+                    ports.append((f"longeron_{side}.n{j}", (node_x(j), y, RAIL_Z - 0.06), "rod"))
         if name == "engine":
             for region, (bx, by) in BOLTS.items():
                 ports.append((f"plate.{region}", (bx, by, PLATE_Z), "fixed"))
@@ -204,12 +245,12 @@ def main():
             joints.append((f"weld_{tag}{k}", "fixed", f"plate.weld_{tag}{k}",
                            f"longeron_{side}.n{node(x)}", None))
 
-    total = sum(b[1] for b in BODIES) + 2 * RAIL_MASS + 14.017 + 2 * 6.0 + 2 * 10.5
+    total = sum(b[1] for b in BODIES) + 2 * RAIL_MASS + PLATE_MASS + 2 * 6.0 + 2 * 10.5
     header = f"""<?xml version="1.0" encoding="UTF-8"?>
 <!-- MTR 122 Proto 1 (paper sec. 2.3): every assumed value with its reason. Generated by
-     make_mtr122.py; calibrated tire stiffnesses override these in mtr122_calibrated.ssv.
+     make_mtr122.py; calibrated tire stiffnesses and rail moduli override these in mtr122_calibrated.ssv.
      Total mass {total:.3f} kg (paper: 200 kg): rigid bodies {sum(b[1] for b in BODIES)} kg,
-     rails 2 x {RAIL_MASS:.3f} kg, plate 14.017 kg, tires 2 x 6.0 + 2 x 10.5 kg. -->
+     rails 2 x {RAIL_MASS:.3f} kg, plate {PLATE_MASS:.3f} kg, tires 2 x 6.0 + 2 x 10.5 kg. -->
 <ssv:ParameterSet
     xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
     version="1.0" name="mtr122">
@@ -219,7 +260,7 @@ def main():
         f.write(header + "\n".join(ssv) + "\n  </ssv:Parameters>\n</ssv:ParameterSet>\n")
 
     comps = [("longeron_left", beam_fmu), ("longeron_right", beam_fmu),
-             ("plate", "CraigBamptonPlate")]
+             ("plate", plate_fmu)]
     comps += [(b[0], "RigidBody") for b in BODIES]
     comps += [(t, "Tire") for t in ("tire_fl", "tire_fr", "tire_rl", "tire_rr")]
     elems = "\n".join(
@@ -233,11 +274,13 @@ def main():
           for p, c, x in PROBES]
     ssd = f"""<?xml version="1.0" encoding="UTF-8"?>
 <!-- MTR 122 Proto 1 lawn tractor (paper sec. 2.3; docs/vehicle.md): two TimoshenkoBeam
-     longerons ({ELEMENTS} elements), the CraigBamptonPlate welded to them (fixed joints, 16 weld
-     regions), eight rigid bodies (spherical joints to the rails; the engine bolted to the plate's
-     four bolt regions), four tires on revolute hub joints, the front axle pivoting about x.
-     Generated by make_mtr122.py; values and reasons in mtr122.ssv, calibrated tire
-     stiffnesses in mtr122_calibrated.ssv (made by `mowersim calibrate`, docs/vehicle.md). -->
+     longerons ({ELEMENTS} elements), the 3 mm CraigBamptonPlate ({PLATE_MODES} fixed-interface modes)
+     welded to them (fixed joints, 16 weld regions), eight rigid bodies (spherical joints and
+     connecting rods to the rails; the rear L-beam and the front U-beam welded across the rails'
+     ends, fixed joints; the engine bolted to the plate's four bolt regions), four tires on
+     revolute hub joints, the front axle pivoting about x. Generated by make_mtr122.py; values
+     and reasons in {stem}.ssv, calibrated tire stiffnesses and rail moduli in
+     mtr122_calibrated.ssv (made by `mowersim calibrate`, docs/vehicle.md). -->
 <ssd:SystemStructureDescription
     xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
     xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
