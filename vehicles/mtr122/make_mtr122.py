@@ -162,7 +162,9 @@ def main():
             ssv.append(real(f"{c}.{n}", v, u))
     ssv.append(comment(f"plate: the CraigBamptonPlate geometry (docs/plate.md) in {PLATE_T*1e3:.0f} mm "
                        f"sheet ({PLATE_MASS:.3f} kg, {PLATE_MODES} fixed-interface modes; FMU "
-                       f"{plate_fmu}), same damping as the rails"))
+                       f"{plate_fmu}), same damping as the rails. 3 mm, the rails' wall, not the "
+                       f"default resource's 4 mm: the plate's bending sets the second torsion mode "
+                       f"(47.6 Hz at 4 mm, FE 37 Hz), a choice informed by the fit (docs/vehicle.md)"))
     ssv.append(real("plate.rayleigh_beta", STRUCT_BETA, "s"))
 
     # Rigid bodies.
