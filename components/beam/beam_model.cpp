@@ -6,7 +6,8 @@
 
 namespace mowersim::beam {
 
-TimoshenkoBeamModel::TimoshenkoBeamModel(int num_elements) : num_elements_(num_elements) {
+TimoshenkoBeamModel::TimoshenkoBeamModel(int num_elements, bool sparse_pattern)
+    : num_elements_(num_elements), sparse_pattern_(sparse_pattern), lumped_mass_(sparse_pattern) {
   if (num_elements < 1) throw std::invalid_argument("a beam needs at least one element");
   ports_.resize(num_elements + 1);
   for (int i = 0; i <= num_elements; ++i) ports_[i].name = "n" + std::to_string(i);
@@ -32,11 +33,20 @@ void TimoshenkoBeamModel::declare(core::VariableTable& t) {
   for (int i = 0; i < 3; ++i) {
     t.parameter(std::string("orientation_") + kAxis[i], orientation_[i], "1",
                 std::string("Vector in the local x-z plane that fixes the section's height "
-                            "direction, ") + kAxis[i]);
+                            "direction, ") +
+                    kAxis[i]);
   }
   t.parameter("rayleigh_alpha", rayleigh_alpha_, "1/s", "Mass-proportional damping, C = a M + b K");
-  t.parameter("rayleigh_beta", rayleigh_beta_, "s", "Stiffness-proportional damping, C = a M + b K");
+  t.parameter("rayleigh_beta", rayleigh_beta_, "s",
+              "Stiffness-proportional damping, C = a M + b K");
   t.parameter("gravity", gravity_, "Apply gravity (9.80665 m/s2 along -z) to the beam");
+  t.parameter("lumped_mass", lumped_mass_,
+              sparse_pattern_
+                  ? "Lumped mass with rotary inertia (this FMU declares its sparse Jacobian "
+                    "pattern, so it must stay true; TimoshenkoBeam has the consistent mass)"
+                  : "Lumped mass with rotary inertia instead of the consistent mass (the "
+                    "declared dependencies stay dense: TimoshenkoBeamLumped declares sparse ones)");
+  declare_numerical_damping(t);
   declare_modal_cutoff(t);
   std::vector<std::string> names, units, descriptions;
   static const char* kDof[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
@@ -62,6 +72,12 @@ void TimoshenkoBeamModel::setup(const core::ModelContext&) {
   p.material.density = density_;
   p.rayleigh_alpha = rayleigh_alpha_;
   p.rayleigh_beta = rayleigh_beta_;
+  if (sparse_pattern_ && !lumped_mass_) {
+    throw core::InvalidParameter(
+        "lumped_mass = false: this beam declares the sparse Jacobian pattern of the lumped mass, "
+        "which the consistent mass does not fit; use the TimoshenkoBeam FMU for it");
+  }
+  p.mass_form = lumped_mass_ ? MassForm::kLumped : MassForm::kConsistent;
   core::StructuralModel s;
   try {
     p.section = RectangularTube(width_, height_, wall_thickness_).properties(poissons_ratio_);
@@ -76,7 +92,9 @@ void TimoshenkoBeamModel::setup(const core::ModelContext&) {
     for (int d = 0; d < 6; ++d) t.insert(d, 6 * n + d) = 1.0;
     maps.push_back(std::move(t));
   }
-  assemble(std::move(s), std::move(maps), gravity_ ? kStandardGravity : 0.0);
+  assemble(
+      std::move(s), std::move(maps), gravity_ ? kStandardGravity : 0.0,
+      sparse_pattern_ ? core::InverseMassPattern::kNodeBlocks : core::InverseMassPattern::kDense);
 }
 
 }  // namespace mowersim::beam

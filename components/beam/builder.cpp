@@ -78,7 +78,7 @@ core::StructuralModel build_beam(const BeamProperties& properties, int num_eleme
                                       properties.section, properties.material,
                                       properties.orientation);
   const Matrix12d element_stiffness = element.stiffness();
-  const Matrix12d element_mass = element.mass();
+  const Matrix12d element_mass = element.mass(properties.mass_form);
 
   using Triplet = Eigen::Triplet<double>;
   std::vector<Triplet> stiffness_entries;

@@ -21,6 +21,7 @@ struct BeamProperties {
   // Rayleigh damping C = rayleigh_alpha M + rayleigh_beta K: alpha in 1/s, beta in s.
   double rayleigh_alpha = 0.0;
   double rayleigh_beta = 0.0;
+  MassForm mass_form = MassForm::kConsistent;  // element mass matrix (element.hpp)
 };
 
 // Builds num_elements equal elements between start and start + length * direction/|direction|.

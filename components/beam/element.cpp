@@ -175,10 +175,19 @@ Matrix12d TimoshenkoBeamElement::local_stiffness() const {
   return k;
 }
 
-Matrix12d TimoshenkoBeamElement::local_mass() const {
+Matrix12d TimoshenkoBeamElement::local_mass(MassForm form) const {
   const double rho = material_.density;
   const double l = length_;
   Matrix12d m = Matrix12d::Zero();
+  if (form == MassForm::kLumped) {
+    // ux uy uz rx ry rz per node: rho A, rho A, rho A, rho Ip, rho Iy, rho Iz, times L / 2.
+    const double per_node[6] = {section_.area,         section_.area, section_.area,
+                                section_.polar_moment, section_.iy,   section_.iz};
+    for (int node = 0; node < 2; ++node) {
+      for (int d = 0; d < 6; ++d) m(6 * node + d, 6 * node + d) = rho * per_node[d] * l / 2.0;
+    }
+    return m;
+  }
   const double axial = rho * section_.area * l / 6.0;
   scatter_bar(2.0 * axial, axial, 0, 6, m);
   const double torsion = rho * section_.polar_moment * l / 6.0;
@@ -196,9 +205,9 @@ Matrix12d TimoshenkoBeamElement::stiffness() const {
   return t.transpose() * local_stiffness() * t;
 }
 
-Matrix12d TimoshenkoBeamElement::mass() const {
+Matrix12d TimoshenkoBeamElement::mass(MassForm form) const {
   const Matrix12d t = transformation();
-  return t.transpose() * local_mass() * t;
+  return t.transpose() * local_mass(form) * t;
 }
 
 }  // namespace mowersim::beam

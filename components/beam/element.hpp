@@ -23,6 +23,17 @@
 // Axial and torsion use linear shape functions: k = E A / L, G J / L; consistent masses
 // rho A L / 6 [2 1; 1 2] and rho Ip L / 6 [2 1; 1 2] (torsional inertia from the polar
 // moment Ip, torsional stiffness from the St Venant constant J).
+//
+// Lumped mass (MassForm::kLumped): half of the element's translational mass rho A L on each
+// node's ux, uy, uz and half of its section rotary inertia, rho Ip L, rho Iy L and rho Iz L,
+// on each node's rx, ry, rz (a diagonal matrix in local axes; the usual "lumped mass with
+// rotary inertia", e.g. Cook, Malkus, Plesha & Witt, Concepts and Applications of Finite
+// Element Analysis, 4th ed., sec. 11.3). In global axes the translational block stays
+// diagonal and the rotary block of a skewed beam is a full 3 x 3 per node: the assembled mass
+// is block-diagonal, so M^-1 K keeps the pattern of K. It gives the same rigid-body mass and
+// the section's own rotary inertia, but not the rho A L^3 / 12 rotary inertia of the element
+// about its centre (carried by the node spacing instead). Frequencies are lower than with the
+// consistent mass; the cost is measured in docs/beam.md.
 #pragma once
 
 #include <Eigen/Core>
@@ -46,6 +57,12 @@ struct Material {
 void validate(const Material& material);
 
 using Matrix12d = Eigen::Matrix<double, 12, 12>;
+
+// How an element distributes its inertia over its nodes (see the file comment).
+enum class MassForm {
+  kConsistent,  // interdependent-interpolation consistent mass (Friedman & Kosmatka)
+  kLumped,      // diagonal in local axes: half of rho A L, rho Ip L, rho Iy L, rho Iz L per node
+};
 
 // Rows are the local unit axes ex, ey, ez expressed in global coordinates (see the file
 // comment), so v_local = R v_global. Throws std::invalid_argument if `axis` is zero or not
@@ -87,10 +104,10 @@ class TimoshenkoBeamElement {
   // T = blockdiag(R, R, R, R): q_local = T q_global.
   Matrix12d transformation() const;
 
-  Matrix12d local_stiffness() const;  // N/m, N, N m/rad
-  Matrix12d local_mass() const;       // kg, kg m, kg m^2
-  Matrix12d stiffness() const;        // T^T K_local T, global axes
-  Matrix12d mass() const;             // T^T M_local T, global axes
+  Matrix12d local_stiffness() const;                                  // N/m, N, N m/rad
+  Matrix12d local_mass(MassForm form = MassForm::kConsistent) const;  // kg, kg m, kg m^2
+  Matrix12d stiffness() const;                                        // T^T K_local T, global axes
+  Matrix12d mass(MassForm form = MassForm::kConsistent) const;        // T^T M_local T, global axes
 
  private:
   double length_;

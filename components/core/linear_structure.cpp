@@ -2,10 +2,10 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
-#include <unsupported/Eigen/MatrixFunctions>
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <unsupported/Eigen/MatrixFunctions>
 
 namespace mowersim::core {
 
@@ -30,14 +30,56 @@ void LinearStructureModel::declare_structure(VariableTable& table,
 }
 
 void LinearStructureModel::declare_modal_cutoff(VariableTable& table) {
-  table.parameter("cs_modal_cutoff", modal_cutoff_hz_, "Hz",
-                  "Co-simulation steps: modes above this frequency take their quasi-static "
-                  "response (0: the Nyquist frequency 1/(2h) of each step; 1e30: resolve all)")
+  table
+      .parameter("cs_modal_cutoff", modal_cutoff_hz_, "Hz",
+                 "Co-simulation steps: modes above this frequency take their quasi-static "
+                 "response (0: the Nyquist frequency 1/(2h) of each step; 1e30: resolve all)")
       .range(0.0, std::numeric_limits<double>::infinity());
 }
 
+void LinearStructureModel::declare_numerical_damping(VariableTable& table) {
+  table
+      .parameter("damping_cutoff", damping_cutoff_hz_, "Hz",
+                 "Numerical damping C = 2/w_c^3 K M^-1 K, w_c = 2 pi damping_cutoff: modal "
+                 "damping ratio (f/damping_cutoff)^3, over-damps the modes above it (0: none)")
+      .range(0.0, std::numeric_limits<double>::infinity());
+}
+
+namespace {
+
+using RowMajorMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+// Node-level adjacency (which nodes' DOF an entry couples) of a matrix over node DOF.
+std::vector<std::vector<bool>> node_graph(const SparseMatrix& a, int num_nodes) {
+  std::vector<std::vector<bool>> g(num_nodes, std::vector<bool>(num_nodes, false));
+  for (int c = 0; c < a.outerSize(); ++c) {
+    for (SparseMatrix::InnerIterator it(a, c); it; ++it) {
+      if (it.value() != 0.0) g[it.row() / kNodeDofs][c / kNodeDofs] = true;
+    }
+  }
+  return g;
+}
+
+// The rows x cols matrix `values` restricted to the pattern `keep(row, col)`, explicit zeros
+// kept where the pattern is set.
+template <class Keep>
+RowMajorMatrix in_pattern(const Eigen::MatrixXd& values, Keep keep) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < values.rows(); ++i) {
+    for (int j = 0; j < values.cols(); ++j) {
+      if (keep(i, j)) t.emplace_back(i, j, values(i, j));
+    }
+  }
+  RowMajorMatrix m(values.rows(), values.cols());
+  m.setFromTriplets(t.begin(), t.end());
+  m.makeCompressed();
+  return m;
+}
+
+}  // namespace
+
 void LinearStructureModel::assemble(StructuralModel structure, std::vector<SparseMatrix> port_maps,
-                                    double gravity_m_s2) {
+                                    double gravity_m_s2, InverseMassPattern inverse_mass) {
   const int n = num_dofs_;
   if (structure.num_dofs() != n || structure.stiffness.rows() != n ||
       structure.stiffness.cols() != n) {
@@ -45,23 +87,98 @@ void LinearStructureModel::assemble(StructuralModel structure, std::vector<Spars
     msg << "structure has " << structure.num_dofs() << " DOF, the model declared " << n;
     throw std::logic_error(msg.str());
   }
+  const int num_nodes = static_cast<int>(structure.nodes.size());
+  const bool node_blocks = inverse_mass == InverseMassPattern::kNodeBlocks;
+  if (node_blocks) {
+    if (n != kNodeDofs * num_nodes) {
+      throw std::logic_error("InverseMassPattern::kNodeBlocks: " + std::to_string(n) + " DOF for " +
+                             std::to_string(num_nodes) + " nodes");
+    }
+    for (int c = 0; c < structure.mass.outerSize(); ++c) {
+      for (SparseMatrix::InnerIterator it(structure.mass, c); it; ++it) {
+        if (it.value() != 0.0 && it.row() / kNodeDofs != c / kNodeDofs) {
+          throw std::logic_error("InverseMassPattern::kNodeBlocks: mass entry (" +
+                                 std::to_string(it.row()) + ", " + std::to_string(c) +
+                                 ") couples two nodes");
+        }
+      }
+    }
+  }
   const Eigen::MatrixXd m = Eigen::MatrixXd(structure.mass);
   Eigen::LLT<Eigen::MatrixXd> llt(m);
   if (llt.info() != Eigen::Success) {
     throw InvalidParameter("mass matrix is not positive definite (check masses and inertias)");
   }
   const Eigen::MatrixXd minv = llt.solve(Eigen::MatrixXd::Identity(n, n));
-  a_q_ = -minv * Eigen::MatrixXd(structure.stiffness);
-  if (structure.damping.rows() == n) {
-    a_v_ = -minv * Eigen::MatrixXd(structure.damping);
-  } else {
-    a_v_ = Eigen::MatrixXd::Zero(n, n);
+  const Eigen::MatrixXd k = Eigen::MatrixXd(structure.stiffness);
+  const Eigen::MatrixXd minv_k = minv * k;
+  if (damping_cutoff_hz_ > 0.0) {
+    if (!may_damp_) throw std::logic_error("damping_cutoff needs a structure declared may_damp");
+    const double w_c = 2.0 * std::numbers::pi * damping_cutoff_hz_;
+    const Eigen::MatrixXd c_num = (2.0 / (w_c * w_c * w_c)) * (k * minv_k);
+    const SparseMatrix c_sparse = c_num.sparseView();
+    structure.damping =
+        structure.damping.rows() == n ? SparseMatrix(structure.damping + c_sparse) : c_sparse;
   }
+  const bool damped = structure.damping.rows() == n;
   const int nu = static_cast<int>(ports_->size()) * kPortInputs;
-  b_ = Eigen::MatrixXd::Zero(n, nu);
-  for (std::size_t k = 0; k < ports_->size(); ++k) {
-    b_.middleCols((*ports_)[k].input_offset, kPortInputs) =
-        minv * Eigen::MatrixXd(port_maps[k].transpose());
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, nu);
+  for (std::size_t p = 0; p < ports_->size(); ++p) {
+    b.middleCols((*ports_)[p].input_offset, kPortInputs) =
+        minv * Eigen::MatrixXd(port_maps[p].transpose());
+  }
+
+  // Declared patterns. Dense M^-1: every block full (as far as K, C, T are non-zero at all).
+  // Node-block M^-1: row i couples to the DOF of every node that node(i) couples to in K
+  // (for -M^-1 K), in K M^-1 K (for -M^-1 C: Rayleigh and numerical damping alike, whatever
+  // their current values), and to the inputs of the ports acting on node(i)'s DOF.
+  const bool stiff = structure.stiffness.nonZeros() > 0;
+  if (!node_blocks) {
+    a_q_ = in_pattern(-minv_k, [&](int, int) { return stiff; });
+    if (may_damp_) {
+      a_v_ = in_pattern(damped ? Eigen::MatrixXd(-minv * Eigen::MatrixXd(structure.damping))
+                               : Eigen::MatrixXd::Zero(n, n),
+                        [](int, int) { return true; });
+    }
+    b_ = in_pattern(b, [](int, int) { return true; });
+  } else {
+    const auto k_graph = node_graph(structure.stiffness, num_nodes);
+    auto damp_graph = k_graph;  // K M^-1 K: nodes two K-steps apart, and those of C itself
+    std::vector<std::vector<int>> neighbours(num_nodes);
+    for (int i = 0; i < num_nodes; ++i) {
+      for (int j = 0; j < num_nodes; ++j) {
+        if (k_graph[i][j]) neighbours[i].push_back(j);
+      }
+    }
+    for (int i = 0; i < num_nodes; ++i) {
+      damp_graph[i][i] = true;
+      for (int l : neighbours[i]) {
+        for (int j : neighbours[l]) damp_graph[i][j] = true;
+      }
+    }
+    if (damped) {
+      const auto c_graph = node_graph(structure.damping, num_nodes);
+      for (int i = 0; i < num_nodes; ++i) {
+        for (int j = 0; j < num_nodes; ++j) damp_graph[i][j] = damp_graph[i][j] || c_graph[i][j];
+      }
+    }
+    a_q_ = in_pattern(-minv_k, [&](int i, int j) { return k_graph[i / kNodeDofs][j / kNodeDofs]; });
+    if (may_damp_) {
+      a_v_ = in_pattern(damped ? Eigen::MatrixXd(-minv * Eigen::MatrixXd(structure.damping))
+                               : Eigen::MatrixXd::Zero(n, n),
+                        [&](int i, int j) { return damp_graph[i / kNodeDofs][j / kNodeDofs]; });
+    }
+    // Port inputs acting on each node: from the pattern of T_k^T.
+    std::vector<std::vector<bool>> port_node(num_nodes, std::vector<bool>(nu, false));
+    for (std::size_t p = 0; p < ports_->size(); ++p) {
+      const SparseMatrix tt = port_maps[p].transpose();
+      for (int c = 0; c < tt.outerSize(); ++c) {
+        for (SparseMatrix::InnerIterator it(tt, c); it; ++it) {
+          port_node[it.row() / kNodeDofs][(*ports_)[p].input_offset + c] = true;
+        }
+      }
+    }
+    b_ = in_pattern(b, [&](int i, int j) { return port_node[i / kNodeDofs][j]; });
   }
   Eigen::VectorXd e_z = Eigen::VectorXd::Zero(n);
   for (std::size_t i = 0; i < structure.nodes.size(); ++i) e_z[kNodeDofs * i + 2] = 1.0;
@@ -71,17 +188,19 @@ void LinearStructureModel::assemble(StructuralModel structure, std::vector<Spars
   const int ny = static_cast<int>(ports_->size()) * kPortOutputs;
   std::vector<Eigen::Triplet<double>> t;
   for (int i = 0; i < n; ++i) t.emplace_back(i, n + i, 1.0);
-  const bool stiff = structure.stiffness.nonZeros() > 0;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      if (stiff) t.emplace_back(n + i, j, a_q_(i, j));
-      if (may_damp_) t.emplace_back(n + i, n + j, a_v_(i, j));
+  auto add_block = [&t, n](const RowMajorMatrix& block, int col0) {
+    for (int r = 0; r < block.outerSize(); ++r) {
+      for (RowMajorMatrix::InnerIterator it(block, r); it; ++it) {
+        t.emplace_back(n + r, col0 + it.col(), it.value());
+      }
     }
-    for (int j = 0; j < nu; ++j) t.emplace_back(n + i, 2 * n + j, b_(i, j));
-  }
-  for (std::size_t k = 0; k < ports_->size(); ++k) {
-    const int row0 = 2 * n + (*ports_)[k].output_offset;
-    const SparseMatrix& tk = port_maps[k];
+  };
+  add_block(a_q_, 0);
+  if (may_damp_) add_block(a_v_, n);
+  add_block(b_, 2 * n);
+  for (std::size_t p = 0; p < ports_->size(); ++p) {
+    const int row0 = 2 * n + (*ports_)[p].output_offset;
+    const SparseMatrix& tk = port_maps[p];
     for (int c = 0; c < tk.outerSize(); ++c) {
       for (SparseMatrix::InnerIterator it(tk, c); it; ++it) {
         t.emplace_back(row0 + it.row(), it.col(), it.value());
@@ -93,24 +212,25 @@ void LinearStructureModel::assemble(StructuralModel structure, std::vector<Spars
   jacobian_.setFromTriplets(t.begin(), t.end());
 
   // Modes for the exact co-simulation step.
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(Eigen::MatrixXd(structure.stiffness),
-                                                                m);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(
+      Eigen::MatrixXd(structure.stiffness), m);
   modal_ok_ = false;
   cached_h_ = -1.0;
   if (ges.info() == Eigen::Success) {
     phi_ = ges.eigenvectors();
     omega2_ = ges.eigenvalues().cwiseMax(0.0);
-    const Eigen::MatrixXd c_modal = structure.damping.rows() == n
-                                        ? Eigen::MatrixXd(phi_.transpose() *
-                                                          Eigen::MatrixXd(structure.damping) * phi_)
-                                        : Eigen::MatrixXd::Zero(n, n);
+    const Eigen::MatrixXd c_modal =
+        structure.damping.rows() == n
+            ? Eigen::MatrixXd(phi_.transpose() * Eigen::MatrixXd(structure.damping) * phi_)
+            : Eigen::MatrixXd::Zero(n, n);
     modal_c_ = c_modal.diagonal();
     // Proportional if the off-diagonal modal damping is negligible against the diagonal scale.
     const double scale = std::max(c_modal.diagonal().cwiseAbs().maxCoeff(), 1e-300);
-    const double off = (c_modal - Eigen::MatrixXd(c_modal.diagonal().asDiagonal())).cwiseAbs().maxCoeff();
+    const double off =
+        (c_modal - Eigen::MatrixXd(c_modal.diagonal().asDiagonal())).cwiseAbs().maxCoeff();
     modal_ok_ = off <= 1e-9 * scale;
     phi_t_m_ = phi_.transpose() * m;
-    modal_b_ = phi_t_m_ * b_;
+    modal_b_ = phi_t_m_ * b;
     modal_g_ = phi_t_m_ * g_;
   }
   structure_ = std::move(structure);
@@ -125,9 +245,9 @@ bool LinearStructureModel::advance_exact(double h, const Eigen::VectorXd& u,
     cached_exp_.resize(n);
     for (int i = 0; i < n; ++i) {
       Eigen::Matrix4d a;
-      a << 0.0, 1.0, 0.0, 0.0,  //
+      a << 0.0, 1.0, 0.0, 0.0,                  //
           -omega2_[i], -modal_c_[i], 1.0, 0.0,  //
-          0.0, 0.0, 0.0, 1.0,  //
+          0.0, 0.0, 0.0, 1.0,                   //
           0.0, 0.0, 0.0, 0.0;
       cached_exp_[i] = (a * h).exp();
     }
@@ -137,8 +257,8 @@ bool LinearStructureModel::advance_exact(double h, const Eigen::VectorXd& u,
   const Eigen::VectorXd eta_dot = phi_t_m_ * x.tail(n);
   const Eigen::VectorXd p = modal_b_ * u + modal_g_;
   const Eigen::VectorXd dp = du.size() ? Eigen::VectorXd(modal_b_ * du) : Eigen::VectorXd::Zero(n);
-  const double w_cut = modal_cutoff_hz_ > 0.0 ? 2.0 * std::numbers::pi * modal_cutoff_hz_
-                                              : std::numbers::pi / h;
+  const double w_cut =
+      modal_cutoff_hz_ > 0.0 ? 2.0 * std::numbers::pi * modal_cutoff_hz_ : std::numbers::pi / h;
   Eigen::VectorXd eta1(n), eta_dot1(n);
   for (int i = 0; i < n; ++i) {
     if (omega2_[i] > w_cut * w_cut) {  // quasi-static (see the header)
@@ -159,8 +279,8 @@ void LinearStructureModel::derivatives(double, const Eigen::VectorXd& x, const E
                                        Eigen::Ref<Eigen::VectorXd> dx) const {
   const int n = num_dofs_;
   dx.head(n) = x.tail(n);
-  dx.tail(n).noalias() = a_q_ * x.head(n) + b_ * u + g_;
-  if (may_damp_) dx.tail(n).noalias() += a_v_ * x.tail(n);
+  dx.tail(n) = a_q_ * x.head(n) + b_ * u + g_;
+  if (may_damp_) dx.tail(n) += a_v_ * x.tail(n);
 }
 
 void LinearStructureModel::outputs(double, const Eigen::VectorXd& x, const Eigen::VectorXd&,

@@ -16,6 +16,15 @@
 
 namespace mowersim::core {
 
+// Structural pattern of M^-1, which fixes the declared pattern of the Jacobian blocks
+// -M^-1 K, -M^-1 C and M^-1 T^T (and so the FMU's dependencies and the coupled system's KLU
+// pattern). It must not depend on parameter values.
+enum class InverseMassPattern {
+  kDense,       // any M (a consistent mass couples every DOF: M^-1 is full)
+  kNodeBlocks,  // M (and so M^-1) has non-zeros only inside the 6 x 6 blocks of its nodes
+                // (a lumped mass with rotary inertia in any axes); generalized DOF not allowed
+};
+
 class LinearStructureModel : public Model {
  public:
   void derivatives(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
@@ -57,24 +66,39 @@ class LinearStructureModel : public Model {
   // Declares the parameter cs_modal_cutoff (Hz) bound to the cutoff of advance_exact.
   void declare_modal_cutoff(VariableTable& table);
 
+  // Declares the parameter damping_cutoff (Hz, default 0 = none) of the numerical damping
+  // that assemble() adds to C:
+  //   C_num = (2 / w_c^3) K M^-1 K,  w_c = 2 pi damping_cutoff,
+  // the K M^-1 K term of Caughey's series (T. K. Caughey, J. Appl. Mech. 27 (1960) 269-271).
+  // It is diagonal in the undamped modes, with damping ratio zeta_i = (w_i / w_c)^3: modes
+  // above the cut-off become over-damped (real, decaying eigenvalues a BDF integrator steps
+  // over at any order), a mode at w_c / 20 gets 1.25e-4; undamped frequencies and statics do
+  // not change. With a node-block M^-1 its pattern is that of K M^-1 K (nodes two elements
+  // apart); declare the structure with may_damp = true to use it.
+  void declare_numerical_damping(VariableTable& table);
+
   // Sets the matrices. `port_maps[k]` is T_k (6 x ndof) for ports[k] and must carry its full
   // structural pattern. Gravity acts as -g M e_z, with e_z the rigid vertical translation of
   // the structure's nodes (DOF 6i+2 of each node i, generalized DOF untouched). Throws
-  // InvalidParameter if M is not positive definite. Call from setup().
-  void assemble(StructuralModel structure, std::vector<SparseMatrix> port_maps,
-                double gravity_m_s2);
+  // InvalidParameter if M is not positive definite. `inverse_mass` declares the pattern of
+  // M^-1; kNodeBlocks throws std::logic_error if M has an entry outside its nodes' 6 x 6
+  // blocks or DOF without a node. Call from setup().
+  void assemble(StructuralModel structure, std::vector<SparseMatrix> port_maps, double gravity_m_s2,
+                InverseMassPattern inverse_mass = InverseMassPattern::kDense);
 
  private:
   int num_dofs_ = 0;
   bool may_damp_ = false;
   double modal_cutoff_hz_ = 0.0;
+  double damping_cutoff_hz_ = 0.0;
   std::vector<Port>* ports_ = nullptr;
   StructuralModel structure_;
   std::vector<SparseMatrix> port_maps_;
-  Eigen::MatrixXd a_q_;     // -M^-1 K
-  Eigen::MatrixXd a_v_;     // -M^-1 C
-  Eigen::MatrixXd b_;       //  M^-1 T^T (all ports stacked)
-  Eigen::VectorXd g_;       //  M^-1 f_gravity
+  // Jacobian blocks in the declared pattern (explicit zeros kept), row-major for products.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> a_q_;  // -M^-1 K
+  Eigen::SparseMatrix<double, Eigen::RowMajor> a_v_;  // -M^-1 C (empty unless may_damp)
+  Eigen::SparseMatrix<double, Eigen::RowMajor> b_;    //  M^-1 T^T (all ports stacked)
+  Eigen::VectorXd g_;                                 //  M^-1 f_gravity
   SparseMatrix jacobian_;
   // Modal data for advance_exact (empty if C is not proportional).
   bool modal_ok_ = false;

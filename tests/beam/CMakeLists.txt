@@ -4,6 +4,8 @@ add_executable(beam_tests
   element_test.cpp
   builder_test.cpp
   modal_test.cpp
+  mass_form_test.cpp
+  beam_model_test.cpp
   timoshenko_exact.cpp
 )
 target_link_libraries(beam_tests PRIVATE mowersim_beam GTest::gmock GTest::gtest_main)
