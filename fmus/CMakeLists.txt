@@ -81,6 +81,10 @@ mowersim_add_fmu(CraigBamptonPlate BINDING bindings/craig_bampton_plate.cpp LIBS
   RESOURCES_DIR ${MOWERSIM_PLATE_RESOURCE} RESOURCES_DEPENDS cb_plate_resource
     ${MOWERSIM_PLATE_RESOURCE}/metadata.json)
 
+# The 48-element beam with the lumped mass and its sparse Jacobian pattern (docs/beam.md).
+mowersim_add_fmu(TimoshenkoBeamLumped BINDING bindings/timoshenko_beam.cpp LIBS mowersim_beam
+  DEFINITIONS MOWERSIM_BEAM_SPARSE=1 MOWERSIM_BEAM_IDENTIFIER="TimoshenkoBeamLumped")
+
 # Beam FMUs with other element counts: -DMOWERSIM_EXTRA_BEAM_ELEMENTS="6;24" builds
 # build/fmus/TimoshenkoBeam6.fmu and TimoshenkoBeam24.fmu (docs/fmus.md).
 set(MOWERSIM_EXTRA_BEAM_ELEMENTS "" CACHE STRING "Element counts of extra TimoshenkoBeam FMUs")

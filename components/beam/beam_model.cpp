@@ -40,13 +40,6 @@ void TimoshenkoBeamModel::declare(core::VariableTable& t) {
   t.parameter("rayleigh_beta", rayleigh_beta_, "s",
               "Stiffness-proportional damping, C = a M + b K");
   t.parameter("gravity", gravity_, "Apply gravity (9.80665 m/s2 along -z) to the beam");
-  t.parameter("lumped_mass", lumped_mass_,
-              sparse_pattern_
-                  ? "Lumped mass with rotary inertia (this FMU declares its sparse Jacobian "
-                    "pattern, so it must stay true; TimoshenkoBeam has the consistent mass)"
-                  : "Lumped mass with rotary inertia instead of the consistent mass (the "
-                    "declared dependencies stay dense: TimoshenkoBeamLumped declares sparse ones)");
-  declare_numerical_damping(t);
   declare_modal_cutoff(t);
   std::vector<std::string> names, units, descriptions;
   static const char* kDof[] = {"ux", "uy", "uz", "rx", "ry", "rz"};
@@ -59,6 +52,14 @@ void TimoshenkoBeamModel::declare(core::VariableTable& t) {
     descriptions.push_back("node n" + std::to_string(n));
   }
   declare_structure(t, names, units, ports_, descriptions, /*may_damp=*/true);
+  // Declared after the states and ports, so that their value references stay as before.
+  t.parameter("lumped_mass", lumped_mass_,
+              sparse_pattern_
+                  ? "Lumped mass with rotary inertia (this FMU declares its sparse Jacobian "
+                    "pattern, so it must stay true; TimoshenkoBeam has the consistent mass)"
+                  : "Lumped mass with rotary inertia instead of the consistent mass (the "
+                    "declared dependencies stay dense: TimoshenkoBeamLumped declares sparse ones)");
+  declare_numerical_damping(t);
 }
 
 void TimoshenkoBeamModel::setup(const core::ModelContext&) {

@@ -180,6 +180,10 @@ void LinearStructureModel::assemble(StructuralModel structure, std::vector<Spars
     }
     b_ = in_pattern(b, [&](int i, int j) { return port_node[i / kNodeDofs][j]; });
   }
+  dense_ = !node_blocks;
+  a_q_dense_ = dense_ ? Eigen::MatrixXd(a_q_) : Eigen::MatrixXd();
+  a_v_dense_ = dense_ && may_damp_ ? Eigen::MatrixXd(a_v_) : Eigen::MatrixXd();
+  b_dense_ = dense_ ? Eigen::MatrixXd(b_) : Eigen::MatrixXd();
   Eigen::VectorXd e_z = Eigen::VectorXd::Zero(n);
   for (std::size_t i = 0; i < structure.nodes.size(); ++i) e_z[kNodeDofs * i + 2] = 1.0;
   g_ = -gravity_m_s2 * e_z;  // M^-1 (-g M e_z)
@@ -279,6 +283,11 @@ void LinearStructureModel::derivatives(double, const Eigen::VectorXd& x, const E
                                        Eigen::Ref<Eigen::VectorXd> dx) const {
   const int n = num_dofs_;
   dx.head(n) = x.tail(n);
+  if (dense_) {
+    dx.tail(n).noalias() = a_q_dense_ * x.head(n) + b_dense_ * u + g_;
+    if (may_damp_) dx.tail(n).noalias() += a_v_dense_ * x.tail(n);
+    return;
+  }
   dx.tail(n) = a_q_ * x.head(n) + b_ * u + g_;
   if (may_damp_) dx.tail(n) += a_v_ * x.tail(n);
 }

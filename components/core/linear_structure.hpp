@@ -99,6 +99,10 @@ class LinearStructureModel : public Model {
   Eigen::SparseMatrix<double, Eigen::RowMajor> a_v_;  // -M^-1 C (empty unless may_damp)
   Eigen::SparseMatrix<double, Eigen::RowMajor> b_;    //  M^-1 T^T (all ports stacked)
   Eigen::VectorXd g_;                                 //  M^-1 f_gravity
+  // Dense copies for derivatives() when the pattern is dense (a dense product is about twice
+  // as fast as a sparse one with every entry stored).
+  bool dense_ = true;
+  Eigen::MatrixXd a_q_dense_, a_v_dense_, b_dense_;
   SparseMatrix jacobian_;
   // Modal data for advance_exact (empty if C is not proportional).
   bool modal_ok_ = false;
