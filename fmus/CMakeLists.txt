@@ -91,6 +91,9 @@ foreach(variant ${MOWERSIM_PLATE_VARIANTS})
     RESOURCES_DIR ${dir} RESOURCES_DEPENDS ${name}_resource ${dir}/metadata.json
     NO_DESCRIPTION_CHECK)
 endforeach()
+# The 48-element beam with the lumped mass and its sparse Jacobian pattern (docs/beam.md).
+mowersim_add_fmu(TimoshenkoBeamLumped BINDING bindings/timoshenko_beam.cpp LIBS mowersim_beam
+  DEFINITIONS MOWERSIM_BEAM_SPARSE=1 MOWERSIM_BEAM_IDENTIFIER="TimoshenkoBeamLumped")
 
 # Beam FMUs with other element counts: -DMOWERSIM_EXTRA_BEAM_ELEMENTS="6;24" builds
 # build/fmus/TimoshenkoBeam6.fmu and TimoshenkoBeam24.fmu (docs/fmus.md).
