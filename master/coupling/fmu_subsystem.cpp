@@ -1,5 +1,6 @@
 #include "master/coupling/fmu_subsystem.hpp"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
@@ -13,6 +14,33 @@ Vector6d to6(const std::vector<double>& v, int offset) {
   Vector6d r;
   for (int i = 0; i < 6; ++i) r[i] = v[offset + i];
   return r;
+}
+
+// Groups of structurally independent columns (Curtis, Powell and Reid, "On the estimation of
+// sparse Jacobian matrices", IMA J. Appl. Math. 13, 1974): no two columns of a group have a
+// non-zero in the same row, so one directional derivative along the sum of their unit seeds
+// returns each column's entries in its own rows. Greedy in column order: a column joins the first
+// group that has none of its rows yet. column_rows[c] lists the rows (< num_rows) of column c;
+// columns without rows are in no group (their entries are zero).
+std::vector<std::vector<int>> independent_column_groups(
+    const std::vector<std::vector<int>>& column_rows, int num_rows) {
+  std::vector<std::vector<int>> groups;
+  std::vector<std::vector<char>> taken;  // per group: rows already covered by its columns
+  for (std::size_t c = 0; c < column_rows.size(); ++c) {
+    const std::vector<int>& rows = column_rows[c];
+    if (rows.empty()) continue;
+    std::size_t g = 0;
+    for (; g < groups.size(); ++g) {
+      if (std::none_of(rows.begin(), rows.end(), [&](int r) { return taken[g][r] != 0; })) break;
+    }
+    if (g == groups.size()) {
+      groups.emplace_back();
+      taken.emplace_back(num_rows, 0);
+    }
+    groups[g].push_back(static_cast<int>(c));
+    for (int r : rows) taken[g][r] = 1;
+  }
+  return groups;
 }
 }  // namespace
 
@@ -110,6 +138,40 @@ FmuSubsystem::FmuSubsystem(const system::ComponentSpec& spec, bool gravity,
     const auto it = output_row.find(u.index);
     if (it != output_row.end()) fill(u, pattern_.dydx, pattern_.dydw, it->second);
   }
+
+  // Directional derivatives: unknowns [x'; y], knowns [x; w]; the rows each known may touch.
+  unknown_vr_ = derivative_vr_;
+  unknown_vr_.insert(unknown_vr_.end(), all_out_vr_.begin(), all_out_vr_.end());
+  known_vr_ = state_vr_;
+  for (const auto& in : in_vr_) known_vr_.insert(known_vr_.end(), in.begin(), in.end());
+  const int ny = 12 * np, rows = nx + ny;
+  column_rows_.assign(known_vr_.size(), {});
+  for (int c = 0; c < static_cast<int>(known_vr_.size()); ++c) {
+    const bool state = c < nx;
+    const int k = state ? c : c - nx;
+    const BoolMatrix& f = state ? pattern_.dfdx : pattern_.dfdw;
+    const BoolMatrix& y = state ? pattern_.dydx : pattern_.dydw;
+    std::vector<int> touched;
+    for (int r = 0; r < nx; ++r) {
+      if (f(r, k)) touched.push_back(r);
+    }
+    for (int r = 0; r < ny; ++r) {
+      if (y(r, k)) touched.push_back(nx + r);
+    }
+    if (!options_.group_columns && !touched.empty()) {
+      // The reference: every row of the column, as the FMU returns it.
+      touched.resize(rows);
+      for (int r = 0; r < rows; ++r) touched[r] = r;
+    }
+    column_rows_[c] = std::move(touched);
+  }
+  if (options_.group_columns) {
+    column_groups_ = independent_column_groups(column_rows_, rows);
+  } else {
+    for (int c = 0; c < static_cast<int>(known_vr_.size()); ++c) {
+      if (!column_rows_[c].empty()) column_groups_.push_back({c});
+    }
+  }
 }
 
 FmuSubsystem::~FmuSubsystem() {
@@ -174,37 +236,32 @@ Vector6d FmuSubsystem::port_velocity(int port) {
 }
 
 LocalJacobian FmuSubsystem::jacobian() {
-  // One directional derivative per known (state or port input): column j of
-  // d[x'; y]/d[x; w] (FMI 2.0 section 3.2.2, fmi2GetDirectionalDerivative).
+  // d[x'; y]/d[x; w] (FMI 2.0 section 3.2.2, fmi2GetDirectionalDerivative): one call per column
+  // group, seed 1 on each of its knowns; each column takes the entries of its own rows (no other
+  // column of the group has a non-zero there). Entries outside the declared pattern stay zero.
   const int nx = num_states(), np = static_cast<int>(ports_.size());
-  const int ny = 12 * np;
-  std::vector<fmi2ValueReference> unknowns = derivative_vr_;
-  unknowns.insert(unknowns.end(), all_out_vr_.begin(), all_out_vr_.end());
   LocalJacobian b;
-  b.dfdx.resize(nx, nx);
-  b.dfdw.resize(nx, 6 * np);
-  b.dydx.resize(ny, nx);
-  b.dydw.resize(ny, 6 * np);
-  auto column = [&](fmi2ValueReference k, Eigen::Ref<Eigen::VectorXd> f, Eigen::Ref<Eigen::VectorXd> y,
-                    bool any_dependency) {
-    if (!any_dependency) {
-      f.setZero();
-      y.setZero();
-      return;
-    }
-    const auto d = me_->directional_derivative(unknowns, {k}, {1.0});
-    for (int i = 0; i < nx; ++i) f[i] = d[i];
-    for (int i = 0; i < ny; ++i) y[i] = d[nx + i];
-  };
-  for (int c = 0; c < nx; ++c) {
-    column(state_vr_[c], b.dfdx.col(c), b.dydx.col(c),
-           pattern_.dfdx.col(c).any() || pattern_.dydx.col(c).any());
-  }
-  for (int k = 0; k < np; ++k) {
-    for (int i = 0; i < 6; ++i) {
-      const int c = 6 * k + i;
-      column(in_vr_[k][i], b.dfdw.col(c), b.dydw.col(c),
-             pattern_.dfdw.col(c).any() || pattern_.dydw.col(c).any());
+  b.dfdx.setZero(nx, nx);
+  b.dfdw.setZero(nx, 6 * np);
+  b.dydx.setZero(12 * np, nx);
+  b.dydw.setZero(12 * np, 6 * np);
+  std::vector<fmi2ValueReference> known;
+  std::vector<double> seed;
+  for (const auto& group : column_groups_) {
+    known.clear();
+    for (int c : group) known.push_back(known_vr_[c]);
+    seed.assign(group.size(), 1.0);
+    const auto d = me_->directional_derivative(unknown_vr_, known, seed);
+    for (int c : group) {
+      for (int r : column_rows_[c]) {
+        if (c < nx) {
+          if (r < nx) b.dfdx(r, c) = d[r];
+          else b.dydx(r - nx, c) = d[r];
+        } else {
+          if (r < nx) b.dfdw(r, c - nx) = d[r];
+          else b.dydw(r - nx, c - nx) = d[r];
+        }
+      }
     }
   }
   return b;

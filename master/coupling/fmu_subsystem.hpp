@@ -14,6 +14,10 @@ namespace mowersim::coupling {
 
 struct FmuSubsystemOptions {
   double tolerance = 1e-10;  // relative tolerance passed to fmi2SetupExperiment (CS integrators)
+  // jacobian(): true: one fmi2GetDirectionalDerivative call per group of structurally
+  // independent columns of d[x'; y]/d[x; w] (no two share a row of the declared pattern, so the
+  // sum of their columns separates exactly); false: one call per column (the reference).
+  bool group_columns = true;
 };
 
 class FmuSubsystem : public Subsystem {
@@ -39,6 +43,9 @@ class FmuSubsystem : public Subsystem {
   Vector6d port_velocity(int port) override;
   LocalJacobian jacobian() override;
   const LocalPattern& pattern() const override { return pattern_; }
+  // Directional-derivative calls one jacobian() makes: the column groups (or the columns with
+  // any declared dependency, without grouping). Fixed by the pattern.
+  int num_jacobian_calls() const { return static_cast<int>(column_groups_.size()); }
   int num_event_indicators() const override { return me_->num_event_indicators(); }
   Eigen::VectorXd event_indicators() override;
   // fmi2EnterEventMode, fmi2NewDiscreteStates, fmi2EnterContinuousTimeMode.
@@ -76,10 +83,15 @@ class FmuSubsystem : public Subsystem {
   std::vector<fmi2ValueReference> state_vr_, derivative_vr_;
   std::vector<std::vector<fmi2ValueReference>> out_vr_, in_vr_;  // per port: 12 outputs, 6 inputs
   std::vector<fmi2ValueReference> all_out_vr_;                   // stacked port outputs
+  std::vector<fmi2ValueReference> unknown_vr_, known_vr_;  // [x'; y] and [x; w]
   std::vector<std::string> state_names_;
   std::vector<PortInfo> ports_;
   Eigen::VectorXd x_start_;
   LocalPattern pattern_;
+  // Columns of [x; w] (states, then 6 per port) evaluated together, and the rows of the stacked
+  // unknowns [x'; y] each column may touch (its declared pattern).
+  std::vector<std::vector<int>> column_groups_;
+  std::vector<std::vector<int>> column_rows_;
 };
 
 }  // namespace mowersim::coupling
