@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <fstream>
-#include <sstream>
+#include <string_view>
 
 #include "master/import/archive.hpp"
 
@@ -51,17 +51,30 @@ class Parser {
     }
     return v;
   }
+  // A whitespace-separated list of 1-based variable indices. Scanned in place with from_chars
+  // (the 48-element beam's ModelStructure lists 3 MB of them).
   std::vector<int> index_list(const pugi::xml_node& node, const char* attr, int count) const {
     std::vector<int> out;
-    std::istringstream s(node.attribute(attr).value());
-    std::string tok;
-    while (s >> tok) {
-      const long long v = integer(node, attr, tok);
+    const std::string_view list = node.attribute(attr).value();
+    const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+    std::size_t i = 0;
+    while (true) {
+      while (i < list.size() && is_space(list[i])) ++i;
+      if (i == list.size()) break;
+      std::size_t end = i;
+      while (end < list.size() && !is_space(list[end])) ++end;
+      const std::string_view tok = list.substr(i, end - i);
+      long long v = 0;
+      const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), v);
+      if (r.ec != std::errc() || r.ptr != tok.data() + tok.size()) {
+        error(node, std::string("attribute ") + attr + "=\"" + std::string(tok) + "\" is not an integer");
+      }
       if (v < 1 || v > count) {
-        error(node, std::string(attr) + " refers to variable index " + tok + ", the model has " +
-                        std::to_string(count) + " variables");
+        error(node, std::string(attr) + " refers to variable index " + std::string(tok) +
+                        ", the model has " + std::to_string(count) + " variables");
       }
       out.push_back(static_cast<int>(v));
+      i = end;
     }
     return out;
   }
