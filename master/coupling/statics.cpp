@@ -269,11 +269,29 @@ StaticEquilibrium solve_static_equilibrium(Assembly& assembly, const Eigen::Vect
       // Tested with the last Jacobian: a linear system stops after one step and one residual.
       const RowTest test = test_rows(j, scaling, z, r, options.floor_fraction);
       if (test.worst <= options.residual_tolerance) {
+        // Polish: corrections with the last factorization while the worst row keeps falling.
+        // The converged point of the 48-element beam on its tires sits 7e-12 of the cancelling
+        // terms off equilibrium, ~1e-12 m in modes near 1e5 rad/s: velocities of 1e-7 m/s that a
+        // strong coupling at atol 1e-11 then follows at 1 us steps. One correction takes it to
+        // 1.5e-16 (rounding), without a new Jacobian.
+        double worst = test.worst;
+        for (int k = 0; k < options.polish_steps && worst > 0.0; ++k) {
+          const Eigen::VectorXd ds = solver->solve(-scaling.rows.cwiseProduct(r),
+                                                   options.max_refinements, result.refinements);
+          const Eigen::VectorXd z_try = z + scaling.cols.cwiseProduct(ds);
+          const Eigen::VectorXd r_try = residual(assembly, t, z_try);
+          const double w = test_rows(j, scaling, z_try, r_try, options.floor_fraction).worst;
+          if (!(w < 0.5 * worst)) break;
+          z = z_try;
+          r = r_try;
+          worst = w;
+        }
+        residual(assembly, t, z);  // leave the assembly at the returned point
         result.x = z.head(n);
         result.lambda = z.tail(m);
         result.iterations = it;
         result.residual = r.cwiseAbs().maxCoeff();
-        result.scaled_residual = test.worst;
+        result.scaled_residual = worst;
         return result;
       }
       // A step that does not halve the worst row twice in a row: the residual left is what

@@ -36,6 +36,11 @@ struct StaticOptions {
   double regularization = 1e-12;      // delta, relative to the equilibrated matrix (entries <= 1)
   int max_refinements = 60;           // iterated-Tikhonov solves per Newton step
   int equilibration_passes = 8;       // Ruiz passes
+  // After convergence: up to this many residual corrections with the last factorization (no new
+  // Jacobian), each kept only if it at least halves the worst row. They take the tolerance's
+  // 1e-10 of the cancelling terms to rounding, so a dynamic run from the equilibrium starts at
+  // rest in every mode (docs/coupling.md, "Static equilibrium").
+  int polish_steps = 2;
 };
 
 struct StaticEquilibrium {
