@@ -8,6 +8,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -46,7 +47,7 @@ struct StrongCoupling::Impl {
   StrongCouplingOptions options;
   int n = 0, m = 0, size = 0;
   ContextPtr context;
-  VectorPtr yy, yp, id, atol;
+  VectorPtr yy, yp, id, atol, weights;
   MatrixPtr jac;
   SolverPtr solver;
   IdaPtr mem;
@@ -60,6 +61,11 @@ struct StrongCoupling::Impl {
   std::vector<StateEvent> events;
   // IDA's counters restart with IDAReInit: the totals of the finished segments.
   long steps_done = 0, residuals_done = 0, jacobians_done = 0;
+  // The blocks of the last evaluated Newton matrix and the point z they belong to.
+  AssemblyBlocks kept;
+  Eigen::VectorXd kept_z;
+  bool kept_valid = false;
+  long reuses = 0;
 
   Impl(Assembly& a, StrongCouplingOptions o) : assembly(a), options(o) {}
 
@@ -120,6 +126,7 @@ struct StrongCoupling::Impl {
     check(IDAGetRootInfo(mem.get(), found.data()), "IDAGetRootInfo");
     const auto& subs = assembly.subsystems();
     std::vector<bool> told(subs.size(), false);
+    kept_valid = false;  // the equations change: so do the Jacobians
     for (std::size_t k = 0; k < found.size(); ++k) {
       if (found[k] == 0) continue;
       const auto [i, j] = indicator_owner[k];
@@ -179,6 +186,18 @@ struct StrongCoupling::Impl {
     }
   }
 
+  // Whether the kept blocks serve the Newton matrix at z: reuse on, blocks kept, and z within
+  // one unit of IDA's error weights of their point (WRMS), i.e. within the local tolerance.
+  bool keep_blocks(const Eigen::Ref<const Eigen::VectorXd>& z) {
+    if (!options.reuse_jacobian || !kept_valid) return false;
+    if (IDAGetErrWeights(mem.get(), weights.get()) < 0) return false;
+    Eigen::Map<const Eigen::VectorXd> w(data(weights.get()), size);
+    const double wrms = std::sqrt((z - kept_z).cwiseProduct(w).squaredNorm() / size);
+    if (!(wrms <= 1.0)) return false;
+    ++reuses;
+    return true;
+  }
+
   // J = dF/dz + cj dF/dz' = [cj I - A, -W, -Dp0^T; Dv, 0, 0; Dp, 0, 0], scattered into the
   // fixed pattern.
   static int jacobian(realtype t, realtype cj, N_Vector y, N_Vector, N_Vector, SUNMatrix j,
@@ -187,8 +206,13 @@ struct StrongCoupling::Impl {
     try {
       const int n = self->n, m = self->m;
       Eigen::Map<const Eigen::VectorXd> z(data(y), self->size);
-      self->assembly.derivatives(t, z.head(n), z.segment(n, m));
-      const AssemblyBlocks b = self->assembly.blocks();
+      if (!self->keep_blocks(z)) {
+        self->assembly.derivatives(t, z.head(n), z.segment(n, m));
+        self->kept = self->assembly.blocks();
+        self->kept_z = z;
+        self->kept_valid = true;
+      }
+      const AssemblyBlocks& b = self->kept;
       sunindextype* colptr = SUNSparseMatrix_IndexPointers(j);
       sunindextype* rowind = SUNSparseMatrix_IndexValues(j);
       realtype* v = SUNSparseMatrix_Data(j);
@@ -249,6 +273,7 @@ void StrongCoupling::initialize(double t0, const Eigen::VectorXd& x0_in) {
   s.yp.reset();
   s.id.reset();
   s.atol.reset();
+  s.weights.reset();
   s.context.reset();
   SUNContext ctx = nullptr;
   s.check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
@@ -262,6 +287,9 @@ void StrongCoupling::initialize(double t0, const Eigen::VectorXd& x0_in) {
   s.yp = vec("y'");
   s.id = vec("id");
   s.atol = vec("atol");
+  s.weights = vec("error weights");
+  s.kept_valid = false;
+  s.reuses = 0;
   s.consistent_point(t0, x0_in);
   // consistent_point left the assembly at (x0, lambda0): the GGL direction Dp^T there.
   const AssemblyBlocks b0 = a.blocks();
@@ -382,6 +410,8 @@ long StrongCoupling::num_residual_evaluations() const {
   IDAGetNumResEvals(impl_->mem.get(), &v);
   return impl_->residuals_done + v;
 }
+
+long StrongCoupling::num_jacobian_reuses() const { return impl_->reuses; }
 
 long StrongCoupling::num_jacobian_evaluations() const {
   long v = 0;

@@ -29,6 +29,12 @@ struct StrongCouplingOptions {
   // the states there are IDA's interpolant (its own accuracy); with outputs every 1 ms the
   // stops cut the steps of a slow system to 1 ms and force a Newton matrix at each.
   bool stop_at_outputs = false;
+  // true: the Newton matrix's blocks (the subsystems' Jacobians, assembled) are kept while IDA
+  // asks for a Newton matrix at a point within one unit of its error weights (WRMS norm of the
+  // change of [x; lambda; mu]) of where they were evaluated, and refreshed at every state event;
+  // only cj changes. IDA asks for a new matrix whenever cj moves by 25 %, which on a system at
+  // rest (steps doubling) is every step. false: every request evaluates the Jacobians.
+  bool reuse_jacobian = true;
 };
 
 // One located state event: indicator `indicator` of subsystem `component` crossed zero.
@@ -63,7 +69,9 @@ class StrongCoupling {
   Eigen::VectorXd multipliers() const;
   long num_steps() const;
   long num_residual_evaluations() const;
-  long num_jacobian_evaluations() const;
+  long num_jacobian_evaluations() const;  // Newton matrices IDA asked for
+  // Of those, the ones built from kept blocks (reuse_jacobian) without evaluating the subsystems.
+  long num_jacobian_reuses() const;
 
  private:
   struct Impl;
