@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Time-domain runs of issue 14's table and of the full MTR 122 (docs/benchmarks.md): released
+# from the reference pose and at rest from the static equilibrium, strong coupling (IDA + KLU)
+# and co-simulation (1 ms) side by side, one mowersim process each (FMU loading and statics
+# included). Prints wall and CPU (user + system) seconds, peak RSS, the run's own summary and
+# the strong / co-simulation ratio of wall time. A run longer than LIMIT seconds (default 120)
+# is stopped and reported as such.
+# Usage: bench/time_domain_bench.sh [BUILD]   (LIMIT=600 bench/time_domain_bench.sh for more)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+limit=${LIMIT:-120}
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+if [ ! -x "$build/bin/mowersim" ]; then
+  echo "time_domain_bench: $build/bin/mowersim not built" >&2
+  exit 1
+fi
+declare -A wall_of
+run() {  # run KEY LABEL ARGS...: one simulate process; wall, CPU, peak RSS, summary
+  local key=$1 label=$2
+  shift 2
+  local status=0
+  timeout "$limit" /usr/bin/time -f "%e %U %S %M" -o "$out/time" \
+    "$build/bin/mowersim" simulate "$@" --out "$out/r" > "$out/log" 2>&1 || status=$?
+  if [ "$status" = 124 ]; then
+    printf '%-44s stopped after %s s\n' "$label" "$limit"
+    wall_of[$key]=">$limit"
+    return
+  elif [ "$status" != 0 ]; then
+    printf '%-44s failed: %s\n' "$label" "$(tail -1 "$out/log")"
+    return
+  fi
+  local wall user sys rss
+  read -r wall user sys rss < "$out/time"
+  wall_of[$key]=$wall
+  printf '%-44s %7.2f s wall %7.2f s CPU %7.1f MB  %s\n' "$label" "$wall" \
+    "$(awk "BEGIN{print $user + $sys}")" "$(awk "BEGIN{print $rss / 1024}")" \
+    "$(grep -E '^(strong|cosim):' "$out/log" | sed -E 's/.* m, //')"
+}
+ratio() {  # ratio LABEL KEY_STRONG KEY_COSIM
+  local s=${wall_of[$2]:-} c=${wall_of[$3]:-}
+  if [[ -z "$s" || -z "$c" || "$s" == ">"* || "$c" == ">"* ]]; then
+    printf '  %-42s strong / cosim wall: %s / %s\n' "$1" "${s:-n/a}" "${c:-n/a}"
+  else
+    printf '  %-42s strong / cosim wall: %.2f\n' "$1" "$(awk "BEGIN{print $s / $c}")"
+  fi
+}
+example=vehicles/example/beam_on_tires.ssd
+vehicle=vehicles/mtr122/mtr122.ssd
+run ex_rel_s "beam_on_tires released 0.2 s, strong" "$example" --stop-time 0.2 --coupling strong
+run ex_rel_c "beam_on_tires released 0.2 s, cosim" "$example" --stop-time 0.2 --coupling cosim
+ratio "beam_on_tires released" ex_rel_s ex_rel_c
+run ex_rest_s "beam_on_tires at rest 1 s, strong" "$example" --stop-time 1 --from-equilibrium --coupling strong
+run ex_rest_c "beam_on_tires at rest 1 s, cosim" "$example" --stop-time 1 --from-equilibrium --coupling cosim
+ratio "beam_on_tires at rest" ex_rest_s ex_rest_c
+run v_rel_s "MTR 122 released 0.2 s, strong" "$vehicle" --stop-time 0.2 --coupling strong
+run v_rel_c "MTR 122 released 0.2 s, cosim" "$vehicle" --stop-time 0.2 --coupling cosim
+ratio "MTR 122 released" v_rel_s v_rel_c
+run v_rest_s "MTR 122 at rest 1 s, strong" "$vehicle" --stop-time 1 --from-equilibrium --coupling strong
+run v_rest_c "MTR 122 at rest 1 s, cosim" "$vehicle" --stop-time 1 --from-equilibrium --coupling cosim
+ratio "MTR 122 at rest" v_rest_s v_rest_c
