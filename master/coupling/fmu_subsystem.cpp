@@ -255,11 +255,15 @@ LocalJacobian FmuSubsystem::jacobian() {
     for (int c : group) {
       for (int r : column_rows_[c]) {
         if (c < nx) {
-          if (r < nx) b.dfdx(r, c) = d[r];
-          else b.dydx(r - nx, c) = d[r];
+          if (r < nx)
+            b.dfdx(r, c) = d[r];
+          else
+            b.dydx(r - nx, c) = d[r];
         } else {
-          if (r < nx) b.dfdw(r, c - nx) = d[r];
-          else b.dydw(r - nx, c - nx) = d[r];
+          if (r < nx)
+            b.dfdw(r, c - nx) = d[r];
+          else
+            b.dydw(r - nx, c - nx) = d[r];
         }
       }
     }

@@ -83,7 +83,7 @@ class FmuSubsystem : public Subsystem {
   std::vector<fmi2ValueReference> state_vr_, derivative_vr_;
   std::vector<std::vector<fmi2ValueReference>> out_vr_, in_vr_;  // per port: 12 outputs, 6 inputs
   std::vector<fmi2ValueReference> all_out_vr_;                   // stacked port outputs
-  std::vector<fmi2ValueReference> unknown_vr_, known_vr_;  // [x'; y] and [x; w]
+  std::vector<fmi2ValueReference> unknown_vr_, known_vr_;        // [x'; y] and [x; w]
   std::vector<std::string> state_names_;
   std::vector<PortInfo> ports_;
   Eigen::VectorXd x_start_;

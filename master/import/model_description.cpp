@@ -67,7 +67,8 @@ class Parser {
       long long v = 0;
       const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), v);
       if (r.ec != std::errc() || r.ptr != tok.data() + tok.size()) {
-        error(node, std::string("attribute ") + attr + "=\"" + std::string(tok) + "\" is not an integer");
+        error(node,
+              std::string("attribute ") + attr + "=\"" + std::string(tok) + "\" is not an integer");
       }
       if (v < 1 || v > count) {
         error(node, std::string(attr) + " refers to variable index " + std::string(tok) +
