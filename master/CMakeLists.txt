@@ -13,7 +13,7 @@ add_library(mowersim_cli STATIC cli/command_line.cpp cli/checks.cpp cli/demo.cpp
   cli/info.cpp cli/modes_command.cpp)
 target_link_libraries(mowersim_cli PUBLIC mowersim_import mowersim_analysis mowersim_system mowersim_coupling CLI11::CLI11)
 add_executable(mowersim cli/main.cpp)
-target_link_libraries(mowersim PRIVATE mowersim_cli mowersim_frf_cli)
+target_link_libraries(mowersim PRIVATE mowersim_cli mowersim_frf_cli mowersim_diagnose_cli)
 # The CLI finds the FMUs next to itself (build/bin/../fmus); it needs them built.
 foreach(n ${MOWERSIM_FMU_NAMES})
   add_dependencies(mowersim ${n}_fmu)
@@ -30,3 +30,12 @@ target_link_libraries(mowersim_frf PUBLIC mowersim_analysis mowersim_coupling)
 # add_frf_command; built as a library so its tests need no main.
 add_library(mowersim_frf_cli STATIC cli/frf_command.cpp)
 target_link_libraries(mowersim_frf_cli PUBLIC mowersim_frf mowersim_system mowersim_cli CLI11::CLI11)
+
+# The diagnosis from measured data (docs/diagnosis.md): modal model, cause library, fits.
+add_library(mowersim_diagnosis STATIC diagnosis/modal_model.cpp diagnosis/causes.cpp
+  diagnosis/measured.cpp diagnosis/diagnose.cpp)
+target_link_libraries(mowersim_diagnosis PUBLIC mowersim_frf mowersim_system pugixml::pugixml)
+
+# `diagnose` and `synthesize` (master/cli/diagnose_command.hpp).
+add_library(mowersim_diagnose_cli STATIC cli/diagnose_command.cpp)
+target_link_libraries(mowersim_diagnose_cli PUBLIC mowersim_diagnosis mowersim_cli CLI11::CLI11)

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "master/cli/command_line.hpp"
+#include "master/cli/diagnose_command.hpp"
 #include "master/cli/frf_command.hpp"
 #include "master/cli/modes_command.hpp"
 
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
   app.option_defaults()->always_capture_default();  // --help shows every default
   app.footer(
       "Results go to --out, by default out/<command> below the working directory (out/analysis, "
-      "out/simulate, out/linearized, out/demo, out/modes, out/calibration, out/frf).\nExit status: 0 done, "
+      "out/simulate, out/linearized, out/demo, out/modes, out/calibration, out/frf, out/diagnosis, out/synthesized).\nExit status: 0 done, "
       "1 the run failed, 2 a command-line error; a failure prints one line 'mowersim: error: "
       "...'. See docs/cli.md.\n");
 
@@ -36,6 +37,8 @@ int main(int argc, char** argv) {
       command_from(app, add_modes_command, modes),
       command_from(app, add_calibrate_command, calibrate),
       command_from(app, add_frf_command, run_frf),
+      command_from(app, add_diagnose_command, diagnose),
+      command_from(app, add_synthesize_command, synthesize),
   };
   return run_command_line(app, commands, argc, argv);
 }

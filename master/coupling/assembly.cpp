@@ -235,7 +235,7 @@ Assembly::Assembly(std::vector<std::unique_ptr<Subsystem>> subsystems,
     }
     const Eigen::Vector3d d = p.direction.normalized();
     for (int k = 0; k < 3; ++k) {
-      if (d[k] != 0.0) pt.emplace_back(static_cast<int>(i), 6 * e.port + k, d[k]);
+      if (d[k] != 0.0) pt.emplace_back(static_cast<int>(i), 6 * e.port + k, p.gain * d[k]);
     }
     probe_names_.push_back(p.name);
   }

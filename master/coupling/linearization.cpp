@@ -71,6 +71,8 @@ Descriptor linearize(Assembly& assembly, double t, const Eigen::VectorXd& x,
   d.c.setFromTriplets(tc.begin(), tc.end());
   d.port_motion = SparseMatrix(b.cp);
   d.port_motion.conservativeResize(b.cp.rows(), n + m);
+  d.port_force = SparseMatrix(b.bw);
+  d.port_force.conservativeResize(n + m, b.bw.cols());
   // A port is connected when a joint row, a bushing or a probe reads its motion.
   Eigen::VectorXd weight = Eigen::VectorXd::Zero(b.cp.rows());
   if (m > 0) weight += assembly.g().cwiseAbs().transpose() * Eigen::VectorXd::Ones(m);

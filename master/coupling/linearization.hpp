@@ -25,6 +25,10 @@ struct Descriptor {
   int num_states = 0, num_multipliers = 0;
   SparseMatrix e, a, b, c;
   SparseMatrix port_motion;  // 6P x (n + m): port motions [u; theta] of every port from z
+  // (n + m) x 6P: how a force and moment [f; m] applied at each port (N, N m, global axes)
+  // enters the rows of A (the input matrix of the ports; zero on the joint rows). Structural
+  // modifications (master/diagnosis) act through it.
+  SparseMatrix port_force;
   std::vector<DescriptorPort> ports;
   std::vector<std::string> z_names;  // columns of A and E: state names then multiplier names
   std::vector<std::string> row_names;  // rows of A: "der(<state>)" then "<joint row>"

@@ -162,6 +162,27 @@ std::vector<Mode> sparse_modes(const Descriptor& d, SparseModalOptions o, Sparse
   }
 }
 
+struct ShiftedPencilSolver::Impl {
+  SparseMatrix e;
+  ShiftInvertOperator op;
+  Impl(const Descriptor& d, double sigma) : e(d.e), op(d.a, e, sigma) {}
+};
+
+ShiftedPencilSolver::ShiftedPencilSolver(const Descriptor& d, double sigma)
+    : impl_(std::make_unique<Impl>(d, sigma)) {}
+ShiftedPencilSolver::~ShiftedPencilSolver() = default;
+
+Eigen::MatrixXd ShiftedPencilSolver::solve(const Eigen::MatrixXd& b) const {
+  Eigen::MatrixXd x(b.rows(), b.cols());
+  for (int c = 0; c < b.cols(); ++c) x.col(c) = impl_->op.solve(b.col(c));
+  return x;
+}
+
+Eigen::MatrixXcd ShiftedPencilSolver::solve(const Eigen::MatrixXcd& b) const {
+  const Eigen::MatrixXd re = solve(Eigen::MatrixXd(b.real())), im = solve(Eigen::MatrixXd(b.imag()));
+  return re.cast<Complex>() + Complex(0.0, 1.0) * im.cast<Complex>();
+}
+
 double pencil_residual(const Descriptor& d, std::complex<double> s, const Eigen::VectorXcd& z, double shift) {
   const Scaled scaling = equilibrate(SparseMatrix(d.a - shift * d.e));
   const double norm = SparseMatrix(scaling.dr.asDiagonal() * d.a * scaling.dc.asDiagonal()).norm();

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <complex>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,22 @@ std::vector<Mode> sparse_modes(const Descriptor& d, SparseModalOptions options =
 // sparse_modes: |Dr (A - s E) z| / (|Dr A Dc|_F |Dc^-1 z|), Dr and Dc the row and column
 // scalings of A - shift E. To judge a pair from another solver by the same measure.
 double pencil_residual(const Descriptor& d, std::complex<double> s, const Eigen::VectorXcd& z, double shift = -2.0);
+
+// Solves (A - sigma E) x = b for the descriptor's pencil on the Ruiz-equilibrated sparse LU with
+// two steps of iterative refinement: the factorization sparse_modes uses, for callers that need
+// solves at a real shift (static corrections, residual terms). Throws std::runtime_error if the
+// pencil is singular at sigma.
+class ShiftedPencilSolver {
+ public:
+  ShiftedPencilSolver(const Descriptor& d, double sigma);
+  ~ShiftedPencilSolver();
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;  // one column per right-hand side
+  Eigen::MatrixXcd solve(const Eigen::MatrixXcd& b) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // Shape of a mode at the ports: 6 complex values per port (ux uy uz rx ry rz), port order of
 // d.ports. Normalised so that the largest translation is real and 1.

@@ -731,6 +731,10 @@ class Reader {
     const std::string what = "probe '" + p.name + "'";
     p.at = port_at(node, "at", what, false);
     if (node.attribute("direction")) p.direction = unit_vector(ssd_, node, "direction");
+    if (node.attribute("gain")) {
+      p.gain = real_attribute(ssd_, node, "gain");
+      if (!(p.gain > 0.0)) ssd_.fail(node, what + ": gain must be positive");
+    }
     spec_.probes.push_back(std::move(p));
   }
 

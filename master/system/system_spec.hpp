@@ -72,6 +72,9 @@ struct ProbeSpec {
   std::string name;  // P1 .. P6
   PortRef at;
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
+  // Calibration factor of the sensor: the probe reads gain * (d . u). 1 for a calibrated sensor;
+  // the diagnosis (docs/diagnosis.md) fits it as the cause sensor_gain.
+  double gain = 1.0;
   int line = 0;
 };
 

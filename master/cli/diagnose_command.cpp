@@ -1,0 +1,433 @@
+#include "master/cli/diagnose_command.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include "master/analysis/frf.hpp"
+#include "master/cli/checks.hpp"
+#include "master/cli/commands.hpp"
+#include "master/coupling/statics.hpp"
+#include "master/diagnosis/diagnose.hpp"
+#include "master/io/atomic_file.hpp"
+#include "master/system/ssd_reader.hpp"
+
+namespace mowersim::cli {
+
+namespace {
+using diagnosis::Complex;
+namespace fs = std::filesystem;
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+struct Linearized {
+  system::SystemSpec spec;
+  coupling::Descriptor d;
+  double load_s = 0.0;
+};
+
+Linearized linearize_system(const fs::path& ssd) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Linearized l;
+  l.spec = system::read_ssd(ssd);
+  const auto owned = load_assembly(l.spec);
+  check_joint_offsets(l.spec, *owned, false);
+  const auto eq = coupling::solve_static_equilibrium(*owned, owned->start_states());
+  l.d = coupling::linearize(*owned, 0.0, eq.x, eq.lambda);
+  l.load_s = since(t0);
+  return l;
+}
+
+std::string cause_name(const diagnosis::Cause& c) { return c.kind + " at " + c.location; }
+
+nlohmann::json parameters_json(const diagnosis::Cause& c, const std::vector<double>& p) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < p.size(); ++i) j[c.parameters[i].name] = p[i];
+  return j;
+}
+
+nlohmann::json cause_json(const diagnosis::Cause& c, const std::vector<double>& p) {
+  nlohmann::json j{{"kind", c.kind}, {"location", c.location}, {"parameters", parameters_json(c, p)}};
+  nlohmann::json base = nlohmann::json::object(), units = nlohmann::json::object();
+  for (const auto& q : c.parameters) base[q.name] = q.baseline, units[q.name] = q.unit;
+  j["baseline"] = base;
+  j["units"] = units;
+  return j;
+}
+
+std::map<int, std::string> parse_node_map(const std::vector<std::string>& items) {
+  std::map<int, std::string> m;
+  for (const auto& s : items) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos) throw UsageError("--node-map " + s + ": expected NODE=PROBE (e.g. 101=P1)");
+    try {
+      m[std::stoi(s.substr(0, eq))] = s.substr(eq + 1);
+    } catch (const std::exception&) {
+      throw UsageError("--node-map " + s + ": the node is not an integer");
+    }
+  }
+  return m;
+}
+
+std::string fixed(double v, int digits = 3) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+std::string general(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.5g", v);
+  return buf;
+}
+}  // namespace
+
+int diagnose(const DiagnoseOptions& o) {
+  check_input_file(o.ssd, "system file");
+  if (o.measured.empty()) throw UsageError("--measured: give at least one measured FRF file");
+  for (const auto& m : o.measured) check_input_file(m, "measured data");
+  if (!o.amplitudes.empty() && o.amplitudes.size() != o.measured.size()) {
+    throw UsageError("--amplitudes: " + std::to_string(o.amplitudes.size()) + " values for " +
+                     std::to_string(o.measured.size()) + " measured files");
+  }
+  if (o.fmin_hz < 0 || o.fmax_hz < 0 || (o.fmax_hz > 0 && o.fmax_hz < o.fmin_hz)) {
+    throw UsageError("--fmin and --fmax must satisfy 0 <= fmin <= fmax");
+  }
+  for (const auto& k : o.kinds) {
+    const auto& all = diagnosis::cause_kinds();
+    if (std::find(all.begin(), all.end(), k) == all.end()) {
+      std::string known;
+      for (const auto& a : all) known += (known.empty() ? "" : ", ") + a;
+      throw UsageError("--kinds " + k + ": not a cause of the library (" + known + ")");
+    }
+  }
+  check_output_folder(o.out);
+  const auto node_map = parse_node_map(o.node_map);
+  std::vector<diagnosis::MeasuredFrf> sets;
+  for (std::size_t i = 0; i < o.measured.size(); ++i) {
+    if (diagnosis::is_modal_table(o.measured[i])) {
+      throw std::runtime_error(o.measured[i].string() +
+                               ": a modal table; diagnose needs FRFs (UFF 58 or CSV), see docs/diagnosis.md");
+    }
+    sets.push_back(diagnosis::read_measured(o.measured[i], node_map));
+    if (!o.amplitudes.empty()) sets.back().amplitude = o.amplitudes[i];
+  }
+  double fmax = 0.0;
+  for (const auto& s : sets) fmax = std::max(fmax, s.frequency_hz.back());
+  if (o.fmax_hz > 0) fmax = std::min(fmax, o.fmax_hz);
+  const double fcut = o.fcut_hz > 0 ? o.fcut_hz : std::max(4.0 * fmax, 150.0);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const Linearized base = linearize_system(o.ssd);
+  auto t1 = std::chrono::steady_clock::now();
+  const diagnosis::ModalModel model = diagnosis::modal_model(base.d, fcut);
+  const double model_s = since(t1);
+  diagnosis::DiagnosisOptions options;
+  options.fmin_hz = o.fmin_hz;
+  options.fmax_hz = o.fmax_hz;
+  options.causes.kinds = o.kinds;
+  for (const auto& s : sets)
+    if (s.amplitude) options.causes.level_amplitudes.push_back(*s.amplitude);
+  t1 = std::chrono::steady_clock::now();
+  const diagnosis::Diagnosis dg = diagnosis::diagnose(base.spec, base.d, model, sets, options);
+  const double diagnose_s = since(t1);
+
+  // diagnosis.json
+  nlohmann::json j;
+  j["system"] = fs::absolute(o.ssd).string();
+  for (const auto& m : o.measured) j["measured"].push_back(fs::absolute(m).string());
+  j["held_out"] =
+      "the odd-numbered lines of every measured file (fit on the even-numbered ones; the noise of "
+      "two lines is independent)";
+  j["error_measure"] =
+      "RMS over held-out lines and responses of 20 log10 |H_model / H_measured|, dB, each line "
+      "weighted by the inverse variance of its noise estimate";
+  j["significant"] = dg.significant;
+  j["explained"] = dg.explained;
+  // The model's error on the held-out lines, the noise's expected share removed (the measured
+  // error itself cannot go below the noise): docs/diagnosis.md.
+  j["error_before"] = dg.model_error_before_db;
+  j["error_after"] = dg.model_error_after_db;
+  j["gain"] = dg.model_error_before_db > 0 ? 1.0 - dg.model_error_after_db / dg.model_error_before_db : 0.0;
+  j["measured_error_before"] = dg.error_before_db;
+  j["measured_error_after"] = dg.error_after_db;
+  j["measured_gain"] = dg.error_before_db > 0 ? 1.0 - dg.error_after_db / dg.error_before_db : 0.0;
+  j["noise_db"] = dg.noise_db;
+  j["chi2_per_point_before"] = dg.chi2_per_point_before;
+  j["chi2_per_point_after"] = dg.chi2_per_point_after;
+  j["significance_threshold"] = dg.threshold;
+  j["fit_points"] = dg.num_fit_points;
+  j["library_size"] = dg.library.size();
+  j["cause"] = nullptr;
+  if (dg.chosen) {
+    const auto& c = *dg.chosen;
+    if (c.causes.size() == 1) {
+      j["cause"] = cause_json(dg.library[c.causes[0]], c.parameters[0]);
+    } else {
+      j["cause"] = cause_json(dg.library[c.causes[0]], c.parameters[0]);
+      for (std::size_t i = 0; i < c.causes.size(); ++i)
+        j["causes"].push_back(cause_json(dg.library[c.causes[i]], c.parameters[i]));
+    }
+  }
+  for (const auto& f : dg.ranked) {
+    nlohmann::json cj;
+    std::string kind, location;
+    nlohmann::json params = nlohmann::json::array();
+    for (std::size_t i = 0; i < f.causes.size(); ++i) {
+      const auto& c = dg.library[f.causes[i]];
+      kind += (i ? "+" : "") + c.kind;
+      location += (i ? "+" : "") + c.location;
+      params.push_back(parameters_json(c, f.parameters[i]));
+    }
+    cj["kind"] = kind;
+    cj["location"] = location;
+    cj["parameters"] = f.causes.size() == 1 ? params[0] : params;
+    cj["chi2"] = f.chi2;
+    cj["bic"] = f.bic;
+    cj["score"] = dg.bic_baseline - f.bic;
+    cj["error_after"] = f.error_heldout_db;
+    j["candidates"].push_back(cj);
+  }
+  for (std::size_t i = 0; i < std::min<std::size_t>(30, dg.sensitivity.size()); ++i) {
+    const auto& [c, score] = dg.sensitivity[i];
+    j["sensitivity"].push_back({{"kind", dg.library[c].kind}, {"location", dg.library[c].location}, {"score", score}});
+  }
+  // Per-probe discrepancies: the held-out error of each response, before and after.
+  j["timing_s"] = {{"load_statics_linearize", base.load_s}, {"modal_model", model_s},
+                   {"sensitivities", dg.seconds_sensitivity}, {"fits", dg.seconds_fits},
+                   {"pairs", dg.seconds_pairs}, {"diagnosis", diagnose_s}, {"total", since(t0)}};
+  j["modal_model"] = {{"fcut_hz", fcut}, {"modes", model.s.size()}, {"rigid_left_out", model.num_rigid}};
+
+  // The extended system.
+  if (dg.chosen) {
+    std::vector<diagnosis::SystemEdit> edits;
+    for (std::size_t i = 0; i < dg.chosen->causes.size(); ++i)
+      edits.push_back(dg.library[dg.chosen->causes[i]].edit(dg.chosen->parameters[i], 0));
+    diagnosis::write_extended_system(base.spec, edits, o.out, "extended");
+    j["extended_system"] = (o.out / "extended.ssd").string();
+  }
+
+  // report.md
+  std::ostringstream md;
+  md << "# Diagnosis of " << base.spec.name << "\n\n";
+  md << "Measured: ";
+  for (const auto& m : o.measured) md << "`" << m.string() << "` ";
+  md << "\n\n";
+  if (!dg.significant) {
+    md << "**No significant discrepancy**: the best cause of the library lowers the fit's BIC by less "
+          "than the threshold of "
+       << fixed(dg.threshold, 1) << " (chi^2 per point " << fixed(dg.chi2_per_point_before, 3)
+       << " before any change; 1 is the noise).\n\n";
+  } else {
+    const auto& c = *dg.chosen;
+    md << "**What the baseline gets wrong**: held-out FRF error " << fixed(dg.error_before_db, 3)
+       << " dB RMS, of which the noise alone gives about " << fixed(dg.noise_db, 3)
+       << " dB: the model's own error is " << fixed(dg.model_error_before_db, 3)
+       << " dB; chi^2 per point " << fixed(dg.chi2_per_point_before, 2) << " (1 is the noise).\n\n";
+    md << "**Most probable cause**: ";
+    for (std::size_t i = 0; i < c.causes.size(); ++i) {
+      const auto& cause = dg.library[c.causes[i]];
+      md << (i ? " and " : "") << "`" << cause_name(cause) << "` (";
+      for (std::size_t k = 0; k < cause.parameters.size(); ++k) {
+        md << (k ? ", " : "") << cause.parameters[k].name << " = " << general(c.parameters[i][k]) << " "
+           << cause.parameters[k].unit << ", baseline " << general(cause.parameters[k].baseline);
+      }
+      md << ")";
+    }
+    md << ".\n\n**Extended model**: `extended.ssd` + `extended.ssv` here; held-out error "
+       << fixed(dg.error_after_db, 3) << " dB (model's own " << fixed(dg.model_error_after_db, 3)
+       << " dB), gain " << fixed(100.0 * j["gain"].get<double>(), 1) << " % (as measured, noise included: "
+       << fixed(100.0 * j["measured_gain"].get<double>(), 1) << " %); chi^2 per point "
+       << fixed(dg.chi2_per_point_after, 2)
+       << (dg.explained ? "" : "; **the misfit left is still above the noise: no cause of the library explains all of it**")
+       << ".\n\n";
+  }
+  md << "## Ranked candidates (fitted)\n\n| rank | cause | parameters | BIC decrease | held-out error (dB) |\n|---|---|---|---|---|\n";
+  int rank = 1;
+  for (const auto& cj : j["candidates"]) {
+    md << "| " << rank++ << " | " << cj["kind"].get<std::string>() << " at " << cj["location"].get<std::string>()
+       << " | " << cj["parameters"].dump() << " | " << fixed(cj["score"].get<double>(), 1) << " | "
+       << fixed(cj["error_after"].get<double>(), 3) << " |\n";
+    if (rank > 15) break;
+  }
+  md << "\nBaseline held-out error " << fixed(dg.error_before_db, 3) << " dB. Method and limits: docs/diagnosis.md.\n";
+  md << "\nTime: " << fixed(since(t0), 2) << " s (load, statics, linearization " << fixed(base.load_s, 2)
+     << " s; modal model " << fixed(model_s, 2) << " s; sensitivities " << fixed(dg.seconds_sensitivity, 2)
+     << " s; fits " << fixed(dg.seconds_fits, 2) << " s; pairs " << fixed(dg.seconds_pairs, 2) << " s).\n";
+  io::write_file_atomically(o.out / "report.md", md.str());
+  io::write_file_atomically(o.out / "diagnosis.json", j.dump(2) + "\n");
+  // report hook
+
+  std::printf("%s", md.str().c_str());
+  std::printf("written to %s (diagnosis.json, report.md%s)\n", o.out.c_str(),
+              dg.chosen ? ", extended.ssd, extended.ssv" : "");
+  return 0;
+}
+
+void add_diagnose_command(CLI::App& app, DiagnoseOptions& options, CLI::App*& cmd) {
+  DiagnoseOptions* o = &options;
+  cmd = app.add_subcommand("diagnose",
+                           "What the simulation gets wrong against measured FRFs, its cause, the "
+                           "extended system and its gain (docs/diagnosis.md)");
+  cmd->add_option("system", o->ssd, "System structure file (.ssd)")->required();
+  cmd->add_option("--measured", o->measured, "Measured FRFs (UFF 58 or CSV), one file per excitation level")
+      ->required();
+  cmd->add_option("--amplitudes", o->amplitudes, "Excitation amplitude of each file, N (else from the files)")
+      ->delimiter(',');
+  cmd->add_option("--kinds", o->kinds, "Causes to consider (default: the whole library)")->delimiter(',');
+  cmd->add_option("--node-map", o->node_map, "UFF node to probe, e.g. 101=P1 (default: node k is Pk)")
+      ->delimiter(',');
+  cmd->add_option("--fmin", o->fmin_hz, "Lowest line used, Hz (0: all)")->capture_default_str();
+  cmd->add_option("--fmax", o->fmax_hz, "Highest line used, Hz (0: all)")->capture_default_str();
+  cmd->add_option("--fcut", o->fcut_hz, "Modes kept in the modal model up to, Hz (0: max(4 fmax, 150))")
+      ->capture_default_str();
+  cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
+}
+
+int synthesize(const SynthesizeOptions& o) {
+  check_input_file(o.ssd, "system file");
+  if (!(o.noise >= 0.0) || !(o.floor >= 0.0)) throw UsageError("--noise and --floor must be >= 0");
+  if (!(o.fmin_hz > 0.0) || !(o.fmax_hz > o.fmin_hz) || !(o.resolution_hz > 0.0)) {
+    throw UsageError("--fmin, --fmax, --resolution: need 0 < fmin < fmax and a positive resolution");
+  }
+  const analysis::FrfQuantity quantity = analysis::frf_quantity(o.quantity);
+  check_output_folder(o.out);
+  std::vector<double> amplitudes = o.amplitudes.empty() ? std::vector<double>{10.0} : o.amplitudes;
+  const Linearized base = linearize_system(o.ssd);
+
+  // The effect: KIND:LOCATION:VALUE[:VALUE...], a value "*f" is f times the baseline.
+  nlohmann::json truth;
+  std::vector<diagnosis::SystemEdit> edits(amplitudes.size());
+  if (o.effect != "none") {
+    std::vector<std::string> parts;
+    std::stringstream s(o.effect);
+    for (std::string p; std::getline(s, p, ':');) parts.push_back(p);
+    if (parts.size() < 3) throw UsageError("--effect " + o.effect + ": expected KIND:LOCATION:VALUE[:VALUE...] or none");
+    diagnosis::CauseOptions co;
+    co.kinds = {parts[0]};
+    co.levels = static_cast<int>(amplitudes.size());
+    co.level_amplitudes = amplitudes;
+    // The edit needs no modal model: an empty one gives the library its edits.
+    diagnosis::ModalModel empty;
+    empty.phi.resize(base.d.a.rows(), 0);
+    empty.left.resize(0, base.d.a.rows());
+    const auto library = diagnosis::cause_library(base.spec, base.d, empty, co);
+    const diagnosis::Cause* cause = nullptr;
+    std::string known;
+    for (const auto& c : library) {
+      if (c.location == parts[1]) cause = &c;
+      if (known.size() < 400) known += (known.empty() ? "" : ", ") + c.location;
+    }
+    if (!cause) throw UsageError("--effect: no " + parts[0] + " at '" + parts[1] + "' (locations: " + known + ")");
+    std::vector<double> p = cause->baseline();
+    if (parts.size() - 2 != p.size()) {
+      throw UsageError("--effect: " + parts[0] + " takes " + std::to_string(p.size()) + " values");
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const std::string& v = parts[2 + i];
+      try {
+        p[i] = v[0] == '*' ? p[i] * std::stod(v.substr(1)) : std::stod(v);
+      } catch (const std::exception&) {
+        throw UsageError("--effect: '" + v + "' is not a number");
+      }
+    }
+    for (std::size_t l = 0; l < amplitudes.size(); ++l) edits[l] = cause->edit(p, static_cast<int>(l));
+    truth["cause"] = cause_json(*cause, p);
+  } else {
+    truth["cause"] = nullptr;
+  }
+  truth["noise"] = o.noise;
+  truth["floor"] = o.floor;
+  truth["seed"] = o.seed;
+  std::map<std::string, int> nodes;
+  for (std::size_t i = 0; i < base.spec.probes.size(); ++i) {
+    const std::string& n = base.spec.probes[i].name;
+    int node = static_cast<int>(i) + 1;
+    if (n.size() > 1 && n[0] == 'P') {
+      try {
+        node = std::stoi(n.substr(1));
+      } catch (...) {
+      }
+    }
+    nodes[n] = node;
+  }
+  std::mt19937_64 rng(o.seed);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const std::vector<double> lines =
+      analysis::frequency_lines(o.fmin_hz, o.fmax_hz, static_cast<int>(std::round((o.fmax_hz - o.fmin_hz) / o.resolution_hz)) + 1);
+  for (std::size_t l = 0; l < amplitudes.size(); ++l) {
+    const fs::path dir = o.out / ("truth_level" + std::to_string(l + 1));
+    fs::create_directories(dir);
+    diagnosis::write_extended_system(base.spec, {edits[l]}, dir, "system");
+    const Linearized ext = linearize_system(dir / "system.ssd");
+    const int input = static_cast<int>(std::find(ext.d.input_names.begin(), ext.d.input_names.end(), "P2.force") -
+                                       ext.d.input_names.begin());
+    if (input >= static_cast<int>(ext.d.input_names.size())) throw std::runtime_error("synthesize: the system has no probe P2");
+    Eigen::MatrixXcd h(ext.d.output_names.size(), lines.size());
+    if (o.solver == "exact") {
+      coupling::Descriptor d1 = ext.d;
+      d1.b = coupling::SparseMatrix(d1.b.col(input));
+      const analysis::FrfSet frf = analysis::analytic_frf(d1, lines, analysis::FrfQuantity::receptance);
+      for (std::size_t i = 0; i < lines.size(); ++i) h.col(i) = frf.h[i].col(0);
+    } else {
+      const diagnosis::ModalModel m = diagnosis::modal_model(ext.d, 400.0);
+      std::vector<int> rows(ext.d.output_names.size());
+      for (std::size_t r = 0; r < rows.size(); ++r) rows[r] = static_cast<int>(r);
+      h = diagnosis::model_receptance(m, {}, {}, {}, 0, rows, input, lines);
+    }
+    diagnosis::MeasuredFrf meas;
+    meas.quantity = quantity;
+    meas.input = "P2";
+    meas.amplitude = amplitudes[l];
+    meas.frequency_hz = lines;
+    for (const auto& n : ext.d.output_names) meas.outputs.push_back(n.substr(0, n.find('.')));
+    meas.h = h;
+    for (int r = 0; r < h.rows(); ++r) {
+      const double peak = h.row(r).cwiseAbs().maxCoeff();
+      for (int i = 0; i < h.cols(); ++i) {
+        const Complex mult(normal(rng), normal(rng)), add(normal(rng), normal(rng));
+        meas.h(r, i) = h(r, i) * (1.0 + o.noise * mult) + o.floor * peak * add;
+        const Complex jw(0.0, 2 * std::numbers::pi * lines[i]);
+        if (quantity == analysis::FrfQuantity::mobility) meas.h(r, i) *= jw;
+        if (quantity == analysis::FrfQuantity::accelerance) meas.h(r, i) *= jw * jw;
+      }
+    }
+    const fs::path file = o.out / ("measured_level" + std::to_string(l + 1) + ".uff");
+    diagnosis::write_measured_uff(meas, nodes, file, "mowersim synthesize " + o.effect);
+    truth["measured"].push_back(file.string());
+    truth["amplitudes"].push_back(amplitudes[l]);
+  }
+  io::write_file_atomically(o.out / "truth.json", truth.dump(2) + "\n");
+  std::printf("synthesized %zu measured file(s) with effect %s in %s (truth.json)\n", amplitudes.size(),
+              o.effect.c_str(), o.out.c_str());
+  return 0;
+}
+
+void add_synthesize_command(CLI::App& app, SynthesizeOptions& options, CLI::App*& cmd) {
+  SynthesizeOptions* o = &options;
+  cmd = app.add_subcommand("synthesize",
+                           "\"Measured\" FRFs of the system with one effect of the diagnosis library "
+                           "and noise (the blind tests' generator, docs/diagnosis.md)");
+  cmd->add_option("system", o->ssd, "System structure file (.ssd)")->required();
+  cmd->add_option("--effect", o->effect, "KIND:LOCATION:VALUE[:VALUE...] (a value *f: f times the baseline), or none")
+      ->required();
+  cmd->add_option("--amplitudes", o->amplitudes, "Excitation amplitudes, N: one file each")->delimiter(',');
+  cmd->add_option("--noise", o->noise, "Relative noise, standard deviation per real part")->capture_default_str();
+  cmd->add_option("--floor", o->floor, "Additive noise relative to each response's peak")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "Random seed")->capture_default_str();
+  cmd->add_option("--fmin", o->fmin_hz, "Lowest line, Hz")->capture_default_str();
+  cmd->add_option("--fmax", o->fmax_hz, "Highest line, Hz")->capture_default_str();
+  cmd->add_option("--resolution", o->resolution_hz, "Line spacing, Hz")->capture_default_str();
+  cmd->add_option("--quantity", o->quantity, "receptance, mobility or accelerance")->capture_default_str();
+  cmd->add_option("--solver", o->solver, "modal (modes to 400 Hz + residual) or exact (sparse LU per line)")
+      ->check(CLI::IsMember({"modal", "exact"}))
+      ->capture_default_str();
+  cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
+}
+
+}  // namespace mowersim::cli

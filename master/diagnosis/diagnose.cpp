@@ -1,0 +1,395 @@
+#include "master/diagnosis/diagnose.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace mowersim::diagnosis {
+
+namespace {
+
+// A sigma that marks a line left out (none is, today; kept for weights of zero).
+constexpr double kUnused = 1e30;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int index_of(const std::vector<std::string>& names, const std::string& name) {
+  const auto it = std::find(names.begin(), names.end(), name);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+
+// One measured set on its fit or held-out lines.
+struct Block {
+  int level = 0;
+  std::vector<int> rows;  // model output rows, one per measured output used
+  std::vector<double> omega;
+  Eigen::MatrixXcd log_h;  // outputs x lines, log of the measured receptance
+  Eigen::MatrixXd sigma;   // outputs x lines
+  Eigen::MatrixXd mag_db;  // measured 20 log10 |H|
+};
+
+struct Problem {
+  const ModalModel& model;
+  const std::vector<Cause>& library;
+  int input = 0;
+  std::vector<Block> fit, held;
+
+  ModalResponse response(const std::vector<int>& causes, const std::vector<std::vector<double>>& p,
+                         int level) const {
+    std::vector<std::pair<const ReducedTerm*, double>> weighted;
+    Eigen::VectorXd gain = Eigen::VectorXd::Ones(model.c_phi.rows());
+    for (std::size_t c = 0; c < causes.size(); ++c) {
+      const Cause& cause = library[causes[c]];
+      for (const auto& t : cause.terms) weighted.emplace_back(&t, t.coefficient(p[c], level));
+      if (cause.gain_output >= 0) gain[cause.gain_output] *= p[c][0];
+    }
+    return modify(model, weighted, gain);
+  }
+
+  // Residuals (log-magnitude and phase over sigma) of the blocks.
+  Eigen::VectorXd residual(const std::vector<Block>& blocks, const std::vector<int>& causes,
+                           const std::vector<std::vector<double>>& p) const {
+    int size = 0;
+    for (const auto& b : blocks) size += 2 * static_cast<int>(b.log_h.size());
+    Eigen::VectorXd r(size);
+    int at = 0;
+    int level = -1;
+    ModalResponse resp;
+    for (const auto& b : blocks) {
+      if (b.level != level) resp = response(causes, p, b.level), level = b.level;
+      for (int o = 0; o < static_cast<int>(b.rows.size()); ++o) {
+        for (int i = 0; i < static_cast<int>(b.omega.size()); ++i) {
+          const Complex h = resp.at(b.rows[o], input, b.omega[i]);
+          Complex d = std::log(h) - b.log_h(o, i);
+          const double s = b.sigma(o, i);
+          r[at++] = d.real() / s;
+          r[at++] = std::remainder(d.imag(), 2 * std::numbers::pi) / s;
+        }
+      }
+    }
+    return r;
+  }
+
+  double error_db(const std::vector<int>& causes, const std::vector<std::vector<double>>& p) const {
+    double sum = 0.0, weight = 0.0;
+    int count = 0, level = -1;
+    ModalResponse resp;
+    for (const auto& b : held) {
+      if (b.level != level) resp = response(causes, p, b.level), level = b.level;
+      for (int o = 0; o < static_cast<int>(b.rows.size()); ++o) {
+        for (int i = 0; i < static_cast<int>(b.omega.size()); ++i) {
+          if (b.sigma(o, i) >= kUnused) continue;
+          const double e = 20 * std::log10(std::abs(resp.at(b.rows[o], input, b.omega[i]))) - b.mag_db(o, i);
+          const double w = 1.0 / (b.sigma(o, i) * b.sigma(o, i));
+          sum += w * e * e;
+          weight += w;
+          ++count;
+        }
+      }
+    }
+    return count ? std::sqrt(sum / weight) : 0.0;
+  }
+};
+
+// Flattened parameters of a set of causes.
+struct Layout {
+  std::vector<int> causes;
+  std::vector<const CauseParameter*> params;
+  std::vector<std::vector<double>> split(const Eigen::VectorXd& x) const {
+    std::vector<std::vector<double>> p;
+    int at = 0;
+    for (std::size_t c = 0; c < causes.size(); ++c) {
+      p.emplace_back();
+      const int np = static_cast<int>(counts[c]);
+      for (int j = 0; j < np; ++j) p.back().push_back(x[at++]);
+    }
+    return p;
+  }
+  std::vector<std::size_t> counts;
+};
+
+Layout layout(const std::vector<Cause>& lib, const std::vector<int>& causes) {
+  Layout l;
+  l.causes = causes;
+  for (int c : causes) {
+    l.counts.push_back(lib[c].parameters.size());
+    for (const auto& p : lib[c].parameters) l.params.push_back(&p);
+  }
+  return l;
+}
+
+Eigen::VectorXd clamp(const Layout& l, Eigen::VectorXd x) {
+  for (int j = 0; j < x.size(); ++j) x[j] = std::clamp(x[j], l.params[j]->lower, l.params[j]->upper);
+  return x;
+}
+
+// Bounded Levenberg-Marquardt in the parameters over their scales, forward-difference Jacobian.
+Eigen::VectorXd levenberg_marquardt(const Problem& pb, const Layout& l, Eigen::VectorXd x, double& chi2,
+                                    int max_iterations = 30) {
+  const int np = static_cast<int>(x.size());
+  Eigen::VectorXd scale(np);
+  for (int j = 0; j < np; ++j) scale[j] = l.params[j]->scale;
+  x = clamp(l, x);
+  Eigen::VectorXd r = pb.residual(pb.fit, l.causes, l.split(x));
+  chi2 = r.squaredNorm();
+  double mu = 1e-3;
+  for (int it = 0; it < max_iterations; ++it) {
+    Eigen::MatrixXd jac(r.size(), np);
+    for (int j = 0; j < np; ++j) {
+      Eigen::VectorXd xs = x;
+      double h = 1e-3 * std::max(scale[j], 1e-3 * std::abs(x[j]));
+      if (xs[j] + h > l.params[j]->upper) h = -h;
+      xs[j] += h;
+      jac.col(j) = (pb.residual(pb.fit, l.causes, l.split(xs)) - r) / h * scale[j];
+    }
+    const Eigen::MatrixXd jtj = jac.transpose() * jac;
+    const Eigen::VectorXd g = jac.transpose() * r;
+    bool improved = false;
+    for (int tries = 0; tries < 8 && !improved; ++tries) {
+      Eigen::MatrixXd a = jtj;
+      for (int j = 0; j < np; ++j) a(j, j) += mu * std::max(jtj(j, j), 1e-12);
+      const Eigen::VectorXd step = -a.ldlt().solve(g);
+      const Eigen::VectorXd xn = clamp(l, x + scale.cwiseProduct(step));
+      const Eigen::VectorXd rn = pb.residual(pb.fit, l.causes, l.split(xn));
+      const double cn = rn.squaredNorm();
+      if (std::isfinite(cn) && cn < chi2) {
+        const double gain = (chi2 - cn) / chi2;
+        x = xn, r = rn, chi2 = cn, mu = std::max(mu / 4, 1e-9), improved = true;
+        if (gain < 1e-8) return x;
+      } else {
+        mu *= 8;
+      }
+    }
+    if (!improved) break;
+  }
+  return x;
+}
+
+// Scan of the first parameter (all level parameters together for amplitude_tire_stiffness)
+// over multiples of its scale, then LM.
+FittedCause fit_single(const Problem& pb, int cause) {
+  const Layout l = layout(pb.library, {cause});
+  const Cause& c = pb.library[cause];
+  Eigen::VectorXd x0(l.params.size());
+  for (int j = 0; j < x0.size(); ++j) x0[j] = l.params[j]->baseline;
+  const bool together = c.kind == "amplitude_tire_stiffness";
+  Eigen::VectorXd best = x0;
+  double best_chi2 = pb.residual(pb.fit, l.causes, l.split(x0)).squaredNorm();
+  static const double kSteps[] = {-30, -10, -5, -3, -2, -1, -0.5, 0.5, 1, 2, 3, 5, 10, 30, 100, 300, 1000, 3000};
+  for (double s : kSteps) {
+    Eigen::VectorXd x = x0;
+    const double v = l.params[0]->baseline + s * l.params[0]->scale;
+    if (v < l.params[0]->lower || v > l.params[0]->upper) continue;
+    if (together) x.setConstant(v);
+    else x[0] = v;
+    const double chi2 = pb.residual(pb.fit, l.causes, l.split(x)).squaredNorm();
+    if (std::isfinite(chi2) && chi2 < best_chi2) best = x, best_chi2 = chi2;
+  }
+  double chi2 = best_chi2;
+  const Eigen::VectorXd x = levenberg_marquardt(pb, l, best, chi2);
+  FittedCause f;
+  f.causes = {cause};
+  f.parameters = l.split(x);
+  f.chi2 = chi2;
+  f.num_parameters = static_cast<int>(x.size());
+  return f;
+}
+
+FittedCause fit_pair(const Problem& pb, const FittedCause& a, const FittedCause& b) {
+  const Layout l = layout(pb.library, {a.causes[0], b.causes[0]});
+  Eigen::VectorXd x(l.params.size());
+  int at = 0;
+  for (double v : a.parameters[0]) x[at++] = v;
+  for (double v : b.parameters[0]) x[at++] = v;
+  // Start from the better of: both fitted values, or each alone at its value.
+  double chi2 = 0.0;
+  const Eigen::VectorXd fitted = levenberg_marquardt(pb, l, x, chi2, 40);
+  FittedCause f;
+  f.causes = l.causes;
+  f.parameters = l.split(fitted);
+  f.chi2 = chi2;
+  f.num_parameters = static_cast<int>(fitted.size());
+  return f;
+}
+
+}  // namespace
+
+Eigen::MatrixXcd model_receptance(const ModalModel& model, const std::vector<Cause>& library,
+                                  const std::vector<int>& causes,
+                                  const std::vector<std::vector<double>>& parameters, int level,
+                                  const std::vector<int>& output_rows, int input,
+                                  const std::vector<double>& frequency_hz) {
+  Problem pb{model, library, input, {}, {}};
+  const ModalResponse r = pb.response(causes, parameters, level);
+  Eigen::MatrixXcd h(output_rows.size(), frequency_hz.size());
+  for (std::size_t o = 0; o < output_rows.size(); ++o)
+    for (std::size_t i = 0; i < frequency_hz.size(); ++i)
+      h(o, i) = r.at(output_rows[o], input, 2 * std::numbers::pi * frequency_hz[i]);
+  return h;
+}
+
+Diagnosis diagnose(const system::SystemSpec& spec, const coupling::Descriptor& d, const ModalModel& model,
+                   const std::vector<MeasuredFrf>& sets, const DiagnosisOptions& options) {
+  if (sets.empty()) throw std::runtime_error("diagnose: no measured FRF");
+  Diagnosis out;
+  CauseOptions co = options.causes;
+  co.levels = static_cast<int>(sets.size());
+  co.input_probe = sets.front().input;
+  out.library = cause_library(spec, d, model, co);
+  const int input = index_of(d.input_names, sets.front().input + ".force");
+  if (input < 0) throw std::runtime_error("diagnose: the system has no probe " + sets.front().input + " to excite");
+  Problem pb{model, out.library, input, {}, {}};
+  std::vector<std::string> probes;
+  for (const auto& n : d.output_names) probes.push_back(n.substr(0, n.find('.')));
+  for (int level = 0; level < static_cast<int>(sets.size()); ++level) {
+    const MeasuredFrf& m = sets[level];
+    if (m.input != sets.front().input) {
+      throw std::runtime_error(m.file.string() + ": input " + m.input + ", the first file's is " + sets.front().input);
+    }
+    const Eigen::MatrixXcd h = m.receptance();
+    const Eigen::MatrixXd sigma = log_noise(h, 31, options.noise_floor);
+    Block fit, held;
+    fit.level = held.level = level;
+    std::vector<int> cols;
+    for (int o = 0; o < static_cast<int>(m.outputs.size()); ++o) {
+      const int row = index_of(probes, m.outputs[o]);
+      if (row < 0) throw std::runtime_error(m.file.string() + ": response " + m.outputs[o] + " is not a probe of the system");
+      fit.rows.push_back(row);
+      cols.push_back(o);
+    }
+    held.rows = fit.rows;
+    std::vector<int> fit_lines, held_lines;
+    for (int i = 0; i < static_cast<int>(m.frequency_hz.size()); ++i) {
+      const double f = m.frequency_hz[i];
+      if (!(f > 0.0)) continue;
+      if (options.fmin_hz > 0 && f < options.fmin_hz) continue;
+      if (options.fmax_hz > 0 && f > options.fmax_hz) continue;
+      (i % 2 == 0 ? fit_lines : held_lines).push_back(i);
+    }
+    auto fill = [&](Block& b, const std::vector<int>& lines) {
+      const int no = static_cast<int>(cols.size()), nl = static_cast<int>(lines.size());
+      b.log_h.resize(no, nl);
+      b.sigma.resize(no, nl);
+      b.mag_db.resize(no, nl);
+      for (int i = 0; i < nl; ++i) {
+        b.omega.push_back(2 * std::numbers::pi * m.frequency_hz[lines[i]]);
+        for (int o = 0; o < no; ++o) {
+          const Complex v = h(cols[o], lines[i]);
+          b.log_h(o, i) = std::log(v);
+          b.sigma(o, i) = sigma(cols[o], lines[i]);
+          b.mag_db(o, i) = 20 * std::log10(std::abs(v));
+        }
+      }
+    };
+    fill(fit, fit_lines);
+    fill(held, held_lines);
+    pb.fit.push_back(std::move(fit));
+    pb.held.push_back(std::move(held));
+  }
+  const int M = static_cast<int>(out.library.size());
+  const Eigen::VectorXd r0 = pb.residual(pb.fit, {}, {});
+  int N = 0;
+  for (const auto& b : pb.fit)
+    for (int i = 0; i < b.sigma.size(); ++i) N += b.sigma.data()[i] < kUnused ? 2 : 0;
+  out.num_fit_points = N;
+  for (const auto& b : pb.held) out.num_heldout_points += 2 * static_cast<int>(b.log_h.size());
+  out.chi2_baseline = r0.squaredNorm();
+  out.bic_baseline = out.chi2_baseline;
+  out.chi2_per_point_before = out.chi2_baseline / std::max(N, 1);
+  out.error_before_db = pb.error_db({}, {});
+  {
+    // The same weighted RMS for errors of one noise standard deviation.
+    double weight = 0.0;
+    int count = 0;
+    for (const auto& b : pb.held)
+      for (int i = 0; i < b.sigma.size(); ++i)
+        if (b.sigma.data()[i] < kUnused) weight += 1.0 / (b.sigma.data()[i] * b.sigma.data()[i]), ++count;
+    out.noise_db = count ? 20 / std::log(10.0) * std::sqrt(count / weight) : 0.0;
+  }
+  out.threshold = 2.0 * std::log(std::max(M, 1)) + 10.0;
+
+  // Sensitivity ranking: the chi^2 of one bounded Gauss-Newton step from the baseline, and of
+  // a third and three times that step (a cheap look at the non-linearity).
+  auto t0 = std::chrono::steady_clock::now();
+  for (int c = 0; c < M; ++c) {
+    const Layout l = layout(out.library, {c});
+    const int np = static_cast<int>(l.params.size());
+    Eigen::VectorXd x0(np), scale(np);
+    for (int j = 0; j < np; ++j) x0[j] = l.params[j]->baseline, scale[j] = l.params[j]->scale;
+    Eigen::MatrixXd jac(N, np);
+    for (int j = 0; j < np; ++j) {
+      Eigen::VectorXd xs = x0;
+      double h = 1e-2 * scale[j];
+      if (xs[j] + h > l.params[j]->upper) h = -h;
+      xs[j] += h;
+      jac.col(j) = (pb.residual(pb.fit, l.causes, l.split(xs)) - r0) / h * scale[j];
+    }
+    const Eigen::MatrixXd jtj = jac.transpose() * jac + 1e-12 * Eigen::MatrixXd::Identity(np, np);
+    const Eigen::VectorXd step = -jtj.ldlt().solve(jac.transpose() * r0);
+    double best = out.chi2_baseline;
+    for (double f : {1.0 / 3.0, 1.0, 3.0}) {
+      const Eigen::VectorXd x = clamp(l, x0 + f * scale.cwiseProduct(step));
+      const double chi2 = pb.residual(pb.fit, l.causes, l.split(x)).squaredNorm();
+      if (std::isfinite(chi2)) best = std::min(best, chi2);
+    }
+    out.sensitivity.push_back({c, out.chi2_baseline - best});
+  }
+  std::sort(out.sensitivity.begin(), out.sensitivity.end(),
+            [](const auto& a, const auto& b) { return a.second > b.second; });
+  out.seconds_sensitivity = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  std::vector<FittedCause> singles;
+  for (int i = 0; i < std::min(options.fit_count, M); ++i) {
+    FittedCause f = fit_single(pb, out.sensitivity[i].first);
+    f.ranking_score = out.sensitivity[i].second;
+    f.bic = f.chi2 + f.num_parameters * std::log(static_cast<double>(N));
+    singles.push_back(std::move(f));
+  }
+  std::sort(singles.begin(), singles.end(), [](const auto& a, const auto& b) { return a.bic < b.bic; });
+  out.seconds_fits = seconds_since(t0);
+  out.ranked = singles;
+  if (singles.empty()) return out;
+  FittedCause best = singles.front();
+  out.significant = out.bic_baseline - best.bic > out.threshold;
+  // One cause that leaves a misfit: pairs of the best singles.
+  t0 = std::chrono::steady_clock::now();
+  if (out.significant && best.chi2 / N > 1.5) {
+    const int k = std::min<int>(options.pair_count, static_cast<int>(singles.size()));
+    for (int i = 0; i < k; ++i) {
+      for (int j = i + 1; j < k; ++j) {
+        FittedCause f = fit_pair(pb, singles[i], singles[j]);
+        f.bic = f.chi2 + f.num_parameters * std::log(static_cast<double>(N));
+        out.ranked.push_back(f);
+      }
+    }
+    std::sort(out.ranked.begin(), out.ranked.end(), [](const auto& a, const auto& b) { return a.bic < b.bic; });
+    if (out.ranked.front().causes.size() == 2 && best.bic - out.ranked.front().bic > out.threshold) {
+      best = out.ranked.front();
+    }
+  }
+  out.seconds_pairs = seconds_since(t0);
+  for (auto& f : out.ranked) f.error_heldout_db = pb.error_db(f.causes, f.parameters);
+  best.error_heldout_db = pb.error_db(best.causes, best.parameters);
+  out.chi2_per_point_after = best.chi2 / std::max(N, 1);
+  if (out.significant) {
+    out.chosen = best;
+    out.error_after_db = best.error_heldout_db;
+    const double excess_before = out.chi2_per_point_before - 1.0;
+    const double excess_after = out.chi2_per_point_after - 1.0;
+    out.explained = out.chi2_per_point_after < 2.0 || excess_after < 0.1 * excess_before;
+  } else {
+    out.error_after_db = out.error_before_db;
+  }
+  auto model_error = [&](double e) { return std::sqrt(std::max(0.0, e * e - out.noise_db * out.noise_db)); };
+  out.model_error_before_db = model_error(out.error_before_db);
+  out.model_error_after_db = model_error(out.error_after_db);
+  return out;
+}
+
+}  // namespace mowersim::diagnosis

@@ -1,0 +1,231 @@
+// The diagnosis (docs/diagnosis.md) on the bundled MTR 122, through the FMUs:
+//  - the modal model's FRF against the exact sparse solution of the same linearized system;
+//  - each structural modification of the reduced model against the extended system files run
+//    through the FMUs (the independent reference: the edit adds components, joints and values);
+//  - blind cases: `mowersim synthesize` applies one effect drawn at random (seeded) from the
+//    library through the system files, with noise; `mowersim diagnose` must name its kind and
+//    location, recover its size within 25 % and cut the held-out error by 70 %; a control
+//    without effect must give "no significant discrepancy".
+// Release only (MOWERSIM_COMPONENT_TESTS): each case loads the vehicle's FMUs twice.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <random>
+
+#include "master/analysis/frf.hpp"
+#include "master/cli/commands.hpp"
+#include "master/cli/diagnose_command.hpp"
+#include "master/coupling/modal.hpp"
+#include "master/coupling/statics.hpp"
+#include "master/diagnosis/diagnose.hpp"
+#include "master/system/ssd_reader.hpp"
+
+namespace mowersim::diagnosis::testing {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kVehicle = fs::path(MOWERSIM_SOURCE_DIR) / "vehicles" / "mtr122" / "mtr122.ssd";
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("mowersim_diagnosis_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+struct Linear {
+  system::SystemSpec spec;
+  coupling::Descriptor d;
+};
+Linear linearize(const fs::path& ssd) {
+  Linear l;
+  l.spec = system::read_ssd(ssd);
+  const auto a = cli::load_assembly(l.spec);
+  const auto eq = coupling::solve_static_equilibrium(*a, a->start_states());
+  l.d = coupling::linearize(*a, 0.0, eq.x, eq.lambda);
+  return l;
+}
+
+const Linear& baseline() {
+  static const Linear l = linearize(kVehicle);
+  return l;
+}
+const ModalModel& baseline_model() {
+  static const ModalModel m = modal_model(baseline().d, 200.0);
+  return m;
+}
+
+TEST(ModalModel, FrfOfTheVehicleMatchesTheExactSparseSolutionTo1e3) {
+  // Modes to 200 Hz plus the residual at s0 against C (jw E - A)^-1 B by sparse LU, 2-48 Hz:
+  // the truncated modes above 200 Hz vary by (f/200)^2 < 6 % over the band around a residual
+  // that is itself small next to the in-band modes.
+  const auto& d = baseline().d;
+  const auto& m = baseline_model();
+  const std::vector<double> lines = analysis::frequency_lines(2.0, 48.0, 47);
+  coupling::Descriptor d1 = d;
+  const int input = 1;  // P2
+  d1.b = coupling::SparseMatrix(d1.b.col(input));
+  const analysis::FrfSet exact = analysis::analytic_frf(d1, lines);
+  std::vector<int> rows{0, 1, 2, 3, 4, 5};
+  const Eigen::MatrixXcd h = model_receptance(m, {}, {}, {}, 0, rows, input, lines);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const Eigen::VectorXcd e = exact.h[i].col(0);
+    worst = std::max(worst, (h.col(i) - e).norm() / e.norm());
+  }
+  EXPECT_LT(worst, 1e-3);
+}
+
+// The reduced modification's modes against the extended system's, through the FMUs.
+void expect_same_modes(const std::string& kind, const std::string& location, std::vector<double> p,
+                       double tolerance) {
+  const auto& base = baseline();
+  const auto& model = baseline_model();
+  CauseOptions co;
+  co.kinds = {kind};
+  const auto library = cause_library(base.spec, base.d, model, co);
+  const Cause* cause = nullptr;
+  for (const auto& c : library)
+    if (c.location == location) cause = &c;
+  ASSERT_NE(cause, nullptr) << kind << " at " << location;
+  const fs::path dir = scratch(kind);
+  write_extended_system(base.spec, {cause->edit(p, 0)}, dir, "system");
+  const Linear ext = linearize(dir / "system.ssd");
+  coupling::SparseModalOptions so;
+  so.fmax_hz = 50.0;
+  const auto full = coupling::sparse_modes(ext.d, so);
+  const ModalResponse r = modify(model, cause->terms, p, 0);
+  std::vector<double> reduced;
+  for (int i = 0; i < r.poles.size(); ++i) {
+    const double f = std::abs(r.poles[i]) / (2 * std::numbers::pi);
+    if (r.poles[i].imag() > 0 && f < 60.0) reduced.push_back(f);
+  }
+  std::sort(reduced.begin(), reduced.end());
+  std::vector<double> exact;
+  for (const auto& m : full)
+    if (!m.rigid && m.natural_frequency_hz > 0.5) exact.push_back(m.natural_frequency_hz);
+  ASSERT_GE(exact.size(), 10u);
+  // Each full mode has a reduced one within the tolerance.
+  for (double f : exact) {
+    double best = 1e9;
+    for (double g : reduced) best = std::min(best, std::abs(g - f) / f);
+    EXPECT_LT(best, tolerance) << kind << " at " << location << ": mode at " << f << " Hz";
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Causes, ReducedAddedMassOnARailMatchesTheExtendedSystem) {
+  // 4 kg at a mid-rail node: Rayleigh-Ritz on 200 Hz of modes, 0.5 % (the local static
+  // deformation under the mass is what the truncated modes would add).
+  expect_same_modes("added_mass", "longeron_left.n30", {4.0}, 5e-3);
+}
+
+TEST(Causes, ReducedTireStiffnessMatchesTheExtendedSystem) {
+  // 30 % softer: the tire's own rows change exactly; 0.2 % for the modes' Rayleigh-Ritz part.
+  double k0 = 0.0;
+  for (const auto& c : baseline().spec.components)
+    if (c.name == "tire_rl")
+      for (const auto& p : c.parameters)
+        if (p.name == "radial_stiffness") k0 = p.real;
+  ASSERT_GT(k0, 0.0);
+  expect_same_modes("tire_stiffness", "tire_rl", {0.7 * k0}, 2e-3);
+}
+
+TEST(Causes, ReducedJointRotationalStiffnessMatchesTheExtendedSystem) {
+  expect_same_modes("joint_rotational_stiffness", "seat_structure_longeron_left_n12", {2e3}, 5e-3);
+}
+
+// One blind case: effect drawn from the seed, synthesized through the FMUs, diagnosed.
+struct Effect {
+  std::string kind, location;
+  double value = 0.0;     // the parameter: absolute, or a factor of the baseline if relative
+  bool relative = false;
+  std::string text() const {
+    return kind + ":" + location + ":" + (relative ? "*" : "") + std::to_string(value);
+  }
+};
+
+Effect draw(unsigned seed) {
+  std::mt19937 rng(seed);
+  auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  auto pick = [&](const std::vector<std::string>& v) { return v[std::uniform_int_distribution<int>(0, static_cast<int>(v.size()) - 1)(rng)]; };
+  const std::vector<std::string> kinds{"added_mass", "tire_stiffness", "sensor_gain", "tire_damping"};
+  const std::string kind = pick(kinds);
+  if (kind == "added_mass") {
+    const std::string rail = pick({"longeron_left", "longeron_right"});
+    const int node = std::uniform_int_distribution<int>(4, 44)(rng);
+    return {kind, rail + ".n" + std::to_string(node), uniform(3.0, 8.0), false};
+  }
+  if (kind == "tire_stiffness") {
+    const std::string tire = pick({"tire_fl", "tire_fr", "tire_rl", "tire_rr"});
+    const double f = uniform(0, 1) < 0.5 ? uniform(0.55, 0.75) : uniform(1.4, 1.8);
+    return {kind, tire, f, true};
+  }
+  if (kind == "sensor_gain") {
+    const double g = uniform(0, 1) < 0.5 ? uniform(0.75, 0.9) : uniform(1.12, 1.3);
+    return {kind, pick({"P1", "P3", "P4", "P5", "P6"}), g, false};
+  }
+  return {kind, pick({"tire_fl", "tire_fr", "tire_rl", "tire_rr"}), uniform(2.5, 4.0), true};
+}
+
+nlohmann::json run_case(const std::string& effect, double noise, unsigned seed) {
+  const fs::path dir = scratch("case" + std::to_string(seed));
+  cli::SynthesizeOptions so;
+  so.ssd = kVehicle;
+  so.effect = effect;
+  so.noise = noise;
+  so.floor = noise / 5;
+  so.seed = seed;
+  so.fmin_hz = 2.0;
+  so.fmax_hz = 50.0;
+  so.resolution_hz = 0.1;
+  so.out = dir / "measured";
+  EXPECT_EQ(cli::synthesize(so), 0);
+  cli::DiagnoseOptions d;
+  d.ssd = kVehicle;
+  d.measured = {dir / "measured" / "measured_level1.uff"};
+  d.out = dir / "diagnosis";
+  EXPECT_EQ(cli::diagnose(d), 0);
+  std::ifstream in(d.out / "diagnosis.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["_dir"] = dir.string();
+  return j;
+}
+
+void expect_found(unsigned seed, double noise) {
+  const Effect e = draw(seed);
+  SCOPED_TRACE("seed " + std::to_string(seed) + ", effect " + e.text());
+  const nlohmann::json j = run_case(e.text(), noise, seed);
+  ASSERT_TRUE(j["significant"].get<bool>());
+  ASSERT_TRUE(j["cause"].is_object());
+  EXPECT_EQ(j["cause"]["kind"], e.kind);
+  EXPECT_EQ(j["cause"]["location"], e.location);
+  const double fitted = j["cause"]["parameters"].begin().value().get<double>();
+  const double base = j["cause"]["baseline"].begin().value().get<double>();
+  const double truth = e.relative ? e.value * base : e.value;
+  // The size of the effect: the change from the baseline, within 25 %.
+  EXPECT_NEAR(fitted - base, truth - base, 0.25 * std::abs(truth - base));
+  EXPECT_GE(j["gain"].get<double>(), 0.7);
+  // The extended system is one `modes` reads as it is.
+  EXPECT_NO_THROW(system::read_ssd(fs::path(j["_dir"].get<std::string>()) / "diagnosis" / "extended.ssd"));
+  fs::remove_all(j["_dir"].get<std::string>());
+}
+
+TEST(Diagnose, ControlWithoutEffectGivesNoSignificantDiscrepancy) {
+  const nlohmann::json j = run_case("none", 0.02, 7);
+  EXPECT_FALSE(j["significant"].get<bool>());
+  EXPECT_TRUE(j["cause"].is_null());
+  fs::remove_all(j["_dir"].get<std::string>());
+}
+
+TEST(Diagnose, BlindSeed1LowNoise) { expect_found(1, 0.01); }
+TEST(Diagnose, BlindSeed2LowNoise) { expect_found(2, 0.01); }
+TEST(Diagnose, BlindSeed3HighNoise) { expect_found(3, 0.03); }
+TEST(Diagnose, BlindSeed4HighNoise) { expect_found(4, 0.03); }
+
+}  // namespace
+}  // namespace mowersim::diagnosis::testing
