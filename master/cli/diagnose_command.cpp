@@ -145,11 +145,12 @@ int diagnose(const DiagnoseOptions& o) {
       "the odd-numbered lines of every measured file (fit on the even-numbered ones; the noise of "
       "two lines is independent)";
   j["error_measure"] =
-      "RMS over held-out lines and responses of 20 log10 |H_model / H_measured|, dB, each line "
-      "weighted by the inverse variance of its noise estimate";
+      "the model's own error over the band, dB: root of the weighted mean of the product of the "
+      "dB errors of adjacent fit and held-out lines (their noise is independent); measured_*: "
+      "the weighted RMS dB error on the held-out lines, noise included";
   j["significant"] = dg.significant;
   j["explained"] = dg.explained;
-  // The model's error on the held-out lines, the noise's expected share removed (the measured
+  // The model's own error from adjacent fit and held-out lines, the noise removed (the measured
   // error itself cannot go below the noise): docs/diagnosis.md.
   j["error_before"] = dg.model_error_before_db;
   j["error_after"] = dg.model_error_after_db;
@@ -158,6 +159,7 @@ int diagnose(const DiagnoseOptions& o) {
   j["measured_error_after"] = dg.error_after_db;
   j["measured_gain"] = dg.error_before_db > 0 ? 1.0 - dg.error_after_db / dg.error_before_db : 0.0;
   j["noise_db"] = dg.noise_db;
+  j["noise_calibration"] = {{"baseline", dg.kappa2_before}, {"chosen", dg.kappa2_after}};
   j["chi2_per_point_before"] = dg.chi2_per_point_before;
   j["chi2_per_point_after"] = dg.chi2_per_point_after;
   j["significance_threshold"] = dg.threshold;

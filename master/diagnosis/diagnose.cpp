@@ -75,6 +75,67 @@ struct Problem {
     return r;
   }
 
+  // kappa^2: the variance of the residual's own line-to-line noise in units of the noise
+  // estimate. The residual of a model near the data is smooth where its misfit is and rough
+  // where the noise is; the second difference of the fit and held-out residuals interleaved in
+  // frequency, r_i - (r_i-1 + r_i+1) / 2, has 1.5 times the noise variance. 1 when the noise
+  // estimate is right.
+  double roughness(const std::vector<int>& causes, const std::vector<std::vector<double>>& p) const {
+    const Eigen::VectorXd rf = residual(fit, causes, p), rh = residual(held, causes, p);
+    double sum = 0.0;
+    long count = 0;
+    int af = 0, ah = 0;
+    for (std::size_t b = 0; b < fit.size(); ++b) {
+      const int no = static_cast<int>(fit[b].rows.size());
+      const int nf = static_cast<int>(fit[b].omega.size()), nh = static_cast<int>(held[b].omega.size());
+      for (int o = 0; o < no; ++o) {
+        std::vector<double> seq;
+        for (int i = 0; i < nf + nh; ++i) {
+          const bool from_fit = i % 2 == 0;
+          const int k = i / 2;
+          if (from_fit ? k >= nf : k >= nh) break;
+          for (int part = 0; part < 2; ++part) {
+            seq.push_back(from_fit ? rf[af + (o * nf + k) * 2 + part] : rh[ah + (o * nh + k) * 2 + part]);
+          }
+        }
+        const int n = static_cast<int>(seq.size()) / 2;
+        for (int i = 1; i + 1 < n; ++i) {
+          for (int part = 0; part < 2; ++part) {
+            const double d = seq[2 * i + part] - 0.5 * (seq[2 * (i - 1) + part] + seq[2 * (i + 1) + part]);
+            sum += d * d;
+            ++count;
+          }
+        }
+      }
+      af += 2 * no * nf;
+      ah += 2 * no * nh;
+    }
+    return count ? sum / count / 1.5 : 1.0;
+  }
+
+  // The model's own error without the noise: adjacent fit and held-out lines have independent
+  // noise and nearly the same misfit, so the mean of the product of their dB errors estimates
+  // the squared misfit alone (weighted by 1 / (sigma_f sigma_h); clipped at 0).
+  double model_error_db(const std::vector<int>& causes, const std::vector<std::vector<double>>& p) const {
+    double sum = 0.0, weight = 0.0;
+    for (std::size_t b = 0; b < fit.size(); ++b) {
+      const ModalResponse resp = response(causes, p, fit[b].level);
+      const Block& f = fit[b];
+      const Block& h = held[b];
+      const int n = std::min<int>(static_cast<int>(f.omega.size()), static_cast<int>(h.omega.size()));
+      for (int o = 0; o < static_cast<int>(f.rows.size()); ++o) {
+        for (int i = 0; i < n; ++i) {
+          const double ef = 20 * std::log10(std::abs(resp.at(f.rows[o], input, f.omega[i]))) - f.mag_db(o, i);
+          const double eh = 20 * std::log10(std::abs(resp.at(h.rows[o], input, h.omega[i]))) - h.mag_db(o, i);
+          const double w = 1.0 / (f.sigma(o, i) * h.sigma(o, i));
+          sum += w * ef * eh;
+          weight += w;
+        }
+      }
+    }
+    return weight > 0 ? std::sqrt(std::max(0.0, sum / weight)) : 0.0;
+  }
+
   double error_db(const std::vector<int>& causes, const std::vector<std::vector<double>>& p) const {
     double sum = 0.0, weight = 0.0;
     int count = 0, level = -1;
@@ -311,7 +372,10 @@ Diagnosis diagnose(const system::SystemSpec& spec, const coupling::Descriptor& d
         if (b.sigma.data()[i] < kUnused) weight += 1.0 / (b.sigma.data()[i] * b.sigma.data()[i]), ++count;
     out.noise_db = count ? 20 / std::log(10.0) * std::sqrt(count / weight) : 0.0;
   }
-  out.threshold = 2.0 * std::log(std::max(M, 1)) + 10.0;
+  // The noise estimate's own error, measured on the baseline's residual: chi^2 differences are
+  // judged in units of the noise it shows (docs/diagnosis.md).
+  out.kappa2_before = std::max(1.0, pb.roughness({}, {}));
+  out.threshold = (2.0 * std::log(std::max(M, 1)) + 10.0) * out.kappa2_before;
 
   // Sensitivity ranking: the chi^2 of one bounded Gauss-Newton step from the baseline, and of
   // a third and three times that step (a cheap look at the non-linearity).
@@ -380,15 +444,16 @@ Diagnosis diagnose(const system::SystemSpec& spec, const coupling::Descriptor& d
   if (out.significant) {
     out.chosen = best;
     out.error_after_db = best.error_heldout_db;
-    const double excess_before = out.chi2_per_point_before - 1.0;
-    const double excess_after = out.chi2_per_point_after - 1.0;
-    out.explained = out.chi2_per_point_after < 2.0 || excess_after < 0.1 * excess_before;
+    const double excess_before = out.chi2_per_point_before - out.kappa2_before;
+    const double excess_after = out.chi2_per_point_after - out.kappa2_before;
+    out.explained = out.chi2_per_point_after < 2.0 * out.kappa2_before || excess_after < 0.1 * excess_before;
   } else {
     out.error_after_db = out.error_before_db;
   }
-  auto model_error = [&](double e) { return std::sqrt(std::max(0.0, e * e - out.noise_db * out.noise_db)); };
-  out.model_error_before_db = model_error(out.error_before_db);
-  out.model_error_after_db = model_error(out.error_after_db);
+  out.kappa2_after = out.chosen ? pb.roughness(out.chosen->causes, out.chosen->parameters) : out.kappa2_before;
+  out.model_error_before_db = pb.model_error_db({}, {});
+  out.model_error_after_db =
+      out.chosen ? pb.model_error_db(out.chosen->causes, out.chosen->parameters) : out.model_error_before_db;
   return out;
 }
 

@@ -49,9 +49,13 @@ struct Diagnosis {
   // each weighted by 1 / sigma^2 (its noise): the lines the measurement is sure of count most.
   double error_before_db = 0.0, error_after_db = 0.0;  // as measured (noise included)
   double noise_db = 0.0;  // what the noise estimate alone gives in that measure, dB
-  // The model's own error: sqrt(max(0, error^2 - noise^2)), the noise's expected share removed.
+  // The model's own error, noise removed: from the products of the dB errors of adjacent fit and
+  // held-out lines (their noise is independent, their misfit nearly equal), weighted RMS.
   double model_error_before_db = 0.0, model_error_after_db = 0.0;
   double threshold = 0.0;      // BIC decrease needed to call a change significant
+  // Residual roughness in units of the noise estimate (Problem::roughness), of the baseline and
+  // of the chosen model: how far off the noise estimate is (1: right).
+  double kappa2_before = 1.0, kappa2_after = 1.0;
   std::vector<FittedCause> ranked;  // fitted candidates, best BIC first
   std::vector<std::pair<int, double>> sensitivity;  // (cause, score) for all, best first
   bool significant = false;
