@@ -14,6 +14,7 @@
 #include "master/coupling/statics.hpp"
 #include "master/diagnosis/diagnose.hpp"
 #include "master/io/atomic_file.hpp"
+#include "master/report/report.hpp"
 #include "master/system/ssd_reader.hpp"
 
 namespace mowersim::cli {
@@ -263,10 +264,11 @@ int diagnose(const DiagnoseOptions& o) {
      << " s; fits " << fixed(dg.seconds_fits, 2) << " s; pairs " << fixed(dg.seconds_pairs, 2) << " s).\n";
   io::write_file_atomically(o.out / "report.md", md.str());
   io::write_file_atomically(o.out / "diagnosis.json", j.dump(2) + "\n");
-  // report hook
+  // The page of these results (docs/report.md), from the files just written.
+  report::write_report({o.out}, o.out / "report.html");
 
   std::printf("%s", md.str().c_str());
-  std::printf("written to %s (diagnosis.json, report.md%s)\n", o.out.c_str(),
+  std::printf("written to %s (diagnosis.json, report.md, report.html%s)\n", o.out.c_str(),
               dg.chosen ? ", extended.ssd, extended.ssv" : "");
   return 0;
 }

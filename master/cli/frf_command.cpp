@@ -16,6 +16,7 @@
 #include "master/coupling/statics.hpp"
 #include "master/coupling/strong_coupling.hpp"
 #include "master/io/atomic_file.hpp"
+#include "master/report/report.hpp"
 #include "master/io/uff58.hpp"
 #include "master/system/ssd_reader.hpp"
 
@@ -379,10 +380,11 @@ int run_frf(const FrfOptions& o) {
   const std::string uff = io::format_uff58(records);
   io::write_file_atomically(o.out / "frf.uff", uff);
   io::write_file_atomically(o.out / "frf.csv", csv.str());
-  // report hook
+  // The page of these results (docs/report.md), from the files just written.
+  report::write_report({o.out}, o.out / "report.html");
   std::printf(
       "%s %s of %zu responses to %s, %zu lines %.4g .. %.4g Hz: %.3f s "
-      "(%d states, %d multipliers)\nwritten to %s (frf.uff, frf.csv)\n",
+      "(%d states, %d multipliers)\nwritten to %s (frf.uff, frf.csv, report.html)\n",
       result.method_words.c_str(), to_string(quantity).c_str(), outputs.size(),
       probes[input].c_str(), lines.size(), lines.front(), lines.back(), seconds, num_states,
       num_multipliers, o.out.c_str());

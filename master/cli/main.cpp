@@ -26,8 +26,7 @@ int main(int argc, char** argv) {
   app.footer(
       "Results go to --out, by default out/<command> below the working directory (out/analysis, "
       "out/simulate, out/linearized, out/demo, out/modes, out/calibration, out/frf, out/report, "
-      "out/diagnosis, out/synthesized).
-Exit status: 0 done, "
+      "out/diagnosis, out/synthesized).\nExit status: 0 done, "
       "1 the run failed, 2 a command-line error; a failure prints one line 'mowersim: error: "
       "...'. See docs/cli.md.\n");
 
