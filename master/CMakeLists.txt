@@ -4,7 +4,7 @@ add_library(mowersim_import STATIC
   import/temp_dir.cpp import/archive.cpp import/model_description.cpp import/fmu.cpp)
 target_link_libraries(mowersim_import PUBLIC pugixml::pugixml PkgConfig::LIBZIP ${CMAKE_DL_LIBS})
 
-add_library(mowersim_analysis STATIC analysis/free_decay.cpp io/atomic_file.cpp)
+add_library(mowersim_analysis STATIC analysis/free_decay.cpp analysis/modal_id.cpp io/atomic_file.cpp)
 target_link_libraries(mowersim_analysis PUBLIC Eigen3::Eigen)
 target_include_directories(mowersim_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 
