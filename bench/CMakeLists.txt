@@ -16,3 +16,7 @@ target_link_libraries(frf_bench PRIVATE mowersim_frf mowersim_system)
 foreach(n ${MOWERSIM_FMU_NAMES})
   add_dependencies(frf_bench ${n}_fmu)
 endforeach()
+
+# Modal identification from FRFs (docs/modal_id.md).
+add_executable(modal_id_bench modal_id_bench.cpp)
+target_link_libraries(modal_id_bench PRIVATE mowersim_analysis)

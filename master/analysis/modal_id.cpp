@@ -148,13 +148,6 @@ BandData prepare(const MeasuredFrf& frf, const ModalIdOptions& opt, int min_line
   return d;
 }
 
-// Right singular vector of the smallest singular value of a square matrix.
-Eigen::VectorXcd null_vector(const Eigen::MatrixXcd& a) {
-  if (a.rows() == 1) return Eigen::VectorXcd::Ones(1);
-  Eigen::JacobiSVD<Eigen::MatrixXcd> svd(a, Eigen::ComputeFullV);
-  return svd.matrixV().col(a.cols() - 1);
-}
-
 // (jw)^q of the measured type relative to receptance.
 Complex type_factor(double omega, FrfType type) {
   switch (type) {
@@ -197,7 +190,8 @@ Eigen::MatrixXcd ModalModel::evaluate(double frequency_hz, FrfType type) const {
                                 " Hz is not > 0");
   const double w = kTwoPi * frequency_hz;
   const Complex jw(0.0, w);
-  Eigen::MatrixXcd h = lower_residual.cast<Complex>() / (jw * jw) + upper_residual.cast<Complex>();
+  Eigen::MatrixXcd h = lower_residual.cast<Complex>() / (jw * jw) + upper_residual.cast<Complex>() +
+                       upper_residual_quadratic.cast<Complex>() * (jw * jw);
   for (std::size_t r = 0; r < poles.size(); ++r)
     h += residues[r] / (jw - poles[r]) + residues[r].conjugate() / (jw - std::conj(poles[r]));
   return h * type_factor(w, type);
@@ -216,54 +210,84 @@ StabilizationDiagram stabilization_diagram(const MeasuredFrf& frf, const ModalId
   diagram.dt = 1.0 / (2.0 * d.frequency_hz.back());
   const double dt = diagram.dt;
 
-  // z-domain basis Omega_k^r = exp(j r w_k dt), lines x (pmax + 1).
-  Eigen::MatrixXcd basis(lines, pmax + 1);
-  for (int k = 0; k < lines; ++k)
-    for (int r = 0; r <= pmax; ++r) basis(k, r) = std::polar(1.0, r * d.omega[k] * dt);
-
-  // Reduced normal equations (Guillaume et al. 2003, eqs. 9-13): per output
+  // Reduced normal equations (Guillaume et al. 2003): per output o
   //   R_o = Re(X_o^H X_o), S_o = Re(X_o^H Y_o), T_o = Re(Y_o^H Y_o),
-  //   X_o(k, r) = w_ok Omega_k^r, Y_o(k, r Ni + i) = -w_ok Omega_k^r H_oi(k).
-  // The columns of order p are the first ones of order pmax, so these are built once and each
-  // order takes their leading blocks. H is scaled by its largest modulus (alpha does not change).
+  //   X_o(k, r) = w_ok Omega_k^r, Y_o(k, r Ni + i) = -w_ok Omega_k^r H_oi(k),
+  // so that sum_o |X_o beta_o + Y_o alpha|^2 is the weighted equation error. Their entries
+  // depend on s - r only (Toeplitz blocks), e.g. R_o(r, s) = Re sum_k w_ok^2 Omega_k^(s - r):
+  // the sums for the lags -pmax .. pmax are one product of the lag basis with the per-line
+  // weights and FRF products, O(lines pmax Ni^2) instead of O(lines pmax^2 Ni^2).
+  // H is scaled by its largest modulus (alpha does not change).
   double hmax = 0.0;
   for (const auto& hk : d.h) hmax = std::max(hmax, hk.cwiseAbs().maxCoeff());
   if (!(hmax > 0.0)) fail("the FRFs are zero at every line of the band");
-  const int qmax = (pmax + 1) * ni;
-  std::vector<Eigen::MatrixXd> rr(no), ss(no), tt(no);
+  const int lags = 2 * pmax + 1, qmax = (pmax + 1) * ni, terms = 1 + ni + ni * ni;
+  Eigen::MatrixXcd lag_basis(lags, lines);  // Omega_k^(lag - pmax)
+  for (int k = 0; k < lines; ++k)
+    for (int l = 0; l < lags; ++l) lag_basis(l, k) = std::polar(1.0, (l - pmax) * d.omega[k] * dt);
+  // The columns of order p are the first ones of order pmax, so the matrices are built once for
+  // pmax and each order takes their leading blocks. With R_o = L_o L_o^T (Cholesky; L_o of
+  // order p is the leading block of L_o of pmax) and G_o = L_o^-1 S_o (forward substitution:
+  // its first p + 1 rows are those of order p), S_o^T R_o^-1 S_o of order p is the sum of
+  // g_or^T g_or over the rows r <= p of G_o, on the first (p + 1) Ni columns.
+  Eigen::MatrixXd t_sum = Eigen::MatrixXd::Zero(qmax, qmax);
+  std::vector<Eigen::MatrixXd> chol(no), g(no);
   for (int o = 0; o < no; ++o) {
-    Eigen::MatrixXcd x = d.weight.row(o).transpose().asDiagonal() * basis;
-    Eigen::MatrixXcd y(lines, qmax);
-    for (int r = 0; r <= pmax; ++r)
+    Eigen::MatrixXcd v(lines, terms);
+    for (int k = 0; k < lines; ++k) {
+      const double w2 = d.weight(o, k) * d.weight(o, k);
+      const Eigen::VectorXcd hk = d.h[k].row(o).transpose() / hmax;
+      v(k, 0) = w2;
+      for (int i = 0; i < ni; ++i) v(k, 1 + i) = w2 * hk[i];
       for (int i = 0; i < ni; ++i)
-        for (int k = 0; k < lines; ++k) y(k, r * ni + i) = -x(k, r) * (d.h[k](o, i) / hmax);
-    rr[o] = (x.adjoint() * x).real();
-    ss[o] = (x.adjoint() * y).real();
-    tt[o] = (y.adjoint() * y).real();
+        for (int i2 = 0; i2 < ni; ++i2) v(k, 1 + ni + i * ni + i2) = w2 * std::conj(hk[i]) * hk[i2];
+    }
+    const Eigen::MatrixXd c = (lag_basis * v).real();  // lags x terms
+    Eigen::MatrixXd rr(pmax + 1, pmax + 1), ss(pmax + 1, qmax);
+    for (int r = 0; r <= pmax; ++r)
+      for (int s = 0; s <= pmax; ++s) {
+        const int l = s - r + pmax;
+        rr(r, s) = c(l, 0);
+        for (int i = 0; i < ni; ++i) {
+          ss(r, s * ni + i) = -c(l, 1 + i);
+          for (int i2 = 0; i2 < ni; ++i2)
+            t_sum(r * ni + i, s * ni + i2) += c(l, 1 + ni + i * ni + i2);
+        }
+      }
+    Eigen::LLT<Eigen::MatrixXd> llt(rr);
+    if (llt.info() != Eigen::Success)
+      fail("output " + std::to_string(o) + ": the basis of order " + std::to_string(pmax) +
+           " is singular on the " + std::to_string(lines) + " lines of the band (lower order_max)");
+    chol[o] = llt.matrixL();
+    g[o] = llt.matrixL().solve(ss);
   }
 
-  std::vector<Eigen::MatrixXd> rinv_s(no);
-  for (int p = opt.order_min; p <= pmax; ++p) {
-    const int q = (p + 1) * ni;
-    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(q, q);
-    for (int o = 0; o < no; ++o) {
-      const auto s = ss[o].topLeftCorner(p + 1, q);
-      rinv_s[o] = rr[o].topLeftCorner(p + 1, p + 1).ldlt().solve(s);
-      m += tt[o].topLeftCorner(q, q) - s.transpose() * rinv_s[o];
-    }
+  Eigen::MatrixXd sg = Eigen::MatrixXd::Zero(qmax, qmax);  // sum_o sum_{r <= p} g_or^T g_or
+  for (int p = 0; p <= pmax; ++p) {
+    for (int o = 0; o < no; ++o) sg += g[o].row(p).transpose() * g[o].row(p);
+    if (p < opt.order_min) continue;
+    const int q = (p + 1) * ni, qa = p * ni;
+    const Eigen::MatrixXd m = t_sum.topLeftCorner(q, q) - sg.topLeftCorner(q, q);
     // alpha_p = I (PolyMAX's constraint): M_aa alpha_a = -M_ab.
-    const int qa = p * ni;
     Eigen::MatrixXd alpha(q, ni);
     alpha.bottomRows(ni).setIdentity();
     alpha.topRows(qa) = -m.topLeftCorner(qa, qa).ldlt().solve(m.topRightCorner(qa, ni));
     if (!alpha.allFinite()) continue;  // a singular order is left out of the diagram
+    // Numerators beta_o = -R_o^-1 S_o alpha = -L_o^-T G_o alpha, (p + 1) x Ni, rows beta_or.
+    std::vector<Eigen::MatrixXd> beta(no);
+    for (int o = 0; o < no; ++o)
+      beta[o] = -chol[o]
+                     .topLeftCorner(p + 1, p + 1)
+                     .transpose()
+                     .triangularView<Eigen::Upper>()
+                     .solve(g[o].topLeftCorner(p + 1, q) * alpha);
 
-    // Companion matrix of A^T(z) u = sum_r z^r alpha_r^T u = 0; eigenvectors [u; z u; ...].
-    Eigen::MatrixXd c = Eigen::MatrixXd::Zero(qa, qa);
-    if (p > 1) c.topRightCorner(qa - ni, qa - ni).setIdentity();
+    // Poles: eigenvalues of the companion matrix of A^T(z) = sum_r z^r alpha_r^T.
+    Eigen::MatrixXd comp = Eigen::MatrixXd::Zero(qa, qa);
+    if (p > 1) comp.topRightCorner(qa - ni, qa - ni).setIdentity();
     for (int r = 0; r < p; ++r)
-      c.block(qa - ni, r * ni, ni, ni) = -alpha.block(r * ni, 0, ni, ni).transpose();
-    Eigen::EigenSolver<Eigen::MatrixXd> es(c, true);
+      comp.block(qa - ni, r * ni, ni, ni) = -alpha.block(r * ni, 0, ni, ni).transpose();
+    Eigen::EigenSolver<Eigen::MatrixXd> es(comp, false);
     if (es.info() != Eigen::Success) continue;
 
     DiagramOrder order;
@@ -276,20 +300,23 @@ StabilizationDiagram stabilization_diagram(const MeasuredFrf& frf, const ModalId
       pole.pole = std::log(z) / dt;
       pole.frequency_hz = std::abs(pole.pole) / kTwoPi;
       pole.damping_ratio = -pole.pole.real() / std::abs(pole.pole);
-      pole.participation = es.eigenvectors().col(j).head(ni);
-      pole.participation /= pole.participation.norm();
-      // Residue direction of H = B A^-1 at the pole: B(z) v u^T, v the right null vector of
-      // A(z), u the participation.
+      // Residue direction of H = B A^-1 at the pole: B(z) v u^T with v and u the right and
+      // left null vectors of A(z) (u^T A(z) = 0: u is the participation factor).
       Eigen::VectorXcd zp(p + 1);
       zp[0] = 1.0;
       for (int r = 1; r <= p; ++r) zp[r] = zp[r - 1] * z;
       Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(ni, ni);
       for (int r = 0; r <= p; ++r) a += zp[r] * alpha.block(r * ni, 0, ni, ni);
-      const Eigen::VectorXcd v = null_vector(a);
+      Eigen::VectorXcd v = Eigen::VectorXcd::Ones(1);
+      pole.participation = Eigen::VectorXcd::Ones(1);
+      if (ni > 1) {
+        Eigen::JacobiSVD<Eigen::MatrixXcd> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        v = svd.matrixV().col(ni - 1);
+        pole.participation = svd.matrixU().col(ni - 1).conjugate();
+      }
       pole.vector.resize(static_cast<Eigen::Index>(no) * ni);
       for (int o = 0; o < no; ++o) {
-        const Eigen::MatrixXcd beta = -rinv_s[o] * alpha;  // (p + 1) x Ni, rows beta_or
-        const Complex psi = (zp.transpose() * beta * v)(0, 0);
+        const Complex psi = (zp.transpose() * beta[o].cast<Complex>() * v)(0, 0);
         for (int i = 0; i < ni; ++i) pole.vector[o * ni + i] = psi * pole.participation[i];
       }
       const double nv = pole.vector.norm();
@@ -426,15 +453,16 @@ ModalModel fit_residues(const MeasuredFrf& frf, const std::vector<Complex>& pole
       fail("pole " + std::to_string(r) + " (" + number(poles[r].real()) + " + " +
            number(poles[r].imag()) + " j rad/s) does not have Im > 0");
   const int nm = static_cast<int>(poles.size());
-  const int cols = 2 * nm + (opt.lower_residual ? 1 : 0) + (opt.upper_residual ? 1 : 0);
+  const int cols = 2 * nm + (opt.lower_residual ? 1 : 0) + (opt.upper_residual ? 1 : 0) +
+                   (opt.upper_residual_quadratic ? 1 : 0);
   if (cols == 0) fail("no pole and no residual term to fit");
   if (2 * lines < cols)
     fail(std::to_string(cols) + " unknowns per FRF and " + std::to_string(2 * lines) +
          " equations (2 per line)");
 
   // Basis per line, measured type: (jw)^q [1/(jw - l) + 1/(jw - conj l)] for Re R,
-  // (jw)^q j [1/(jw - l) - 1/(jw - conj l)] for Im R, (jw)^q / (jw)^2 and (jw)^q for the
-  // residuals.
+  // (jw)^q j [1/(jw - l) - 1/(jw - conj l)] for Im R, (jw)^q / (jw)^2, (jw)^q and
+  // (jw)^q (jw)^2 for the residuals.
   Eigen::MatrixXcd g(lines, cols);
   for (int k = 0; k < lines; ++k) {
     const double w = d.omega[k];
@@ -447,6 +475,7 @@ ModalModel fit_residues(const MeasuredFrf& frf, const std::vector<Complex>& pole
     int c = 2 * nm;
     if (opt.lower_residual) g(k, c++) = t / (jw * jw);
     if (opt.upper_residual) g(k, c++) = t;
+    if (opt.upper_residual_quadratic) g(k, c++) = t * jw * jw;
   }
 
   ModalModel model;
@@ -454,6 +483,7 @@ ModalModel fit_residues(const MeasuredFrf& frf, const std::vector<Complex>& pole
   model.residues.assign(nm, Eigen::MatrixXcd::Zero(no, ni));
   model.lower_residual = Eigen::MatrixXd::Zero(no, ni);
   model.upper_residual = Eigen::MatrixXd::Zero(no, ni);
+  model.upper_residual_quadratic = Eigen::MatrixXd::Zero(no, ni);
   for (int o = 0; o < no; ++o) {
     // Real least squares: rows Re and Im of the weighted equations; columns scaled to unit norm.
     Eigen::MatrixXd a(2 * lines, cols);
@@ -478,6 +508,7 @@ ModalModel fit_residues(const MeasuredFrf& frf, const std::vector<Complex>& pole
       int c = 2 * nm;
       if (opt.lower_residual) model.lower_residual(o, i) = x(c++, i);
       if (opt.upper_residual) model.upper_residual(o, i) = x(c++, i);
+      if (opt.upper_residual_quadratic) model.upper_residual_quadratic(o, i) = x(c++, i);
     }
   }
   return model;
@@ -490,11 +521,12 @@ ModalIdResult identify_modes(const MeasuredFrf& frf, const ModalIdOptions& opt) 
   std::vector<Complex> poles;
   for (const SelectedPole& s : selected) poles.push_back(s.pole);
   // With no physical pole the model is the residual terms alone (zero without them).
-  if (!poles.empty() || opt.lower_residual || opt.upper_residual) {
+  if (!poles.empty() || opt.lower_residual || opt.upper_residual || opt.upper_residual_quadratic) {
     result.model = fit_residues(frf, poles, opt);
   } else {
     result.model.lower_residual = Eigen::MatrixXd::Zero(frf.h[0].rows(), frf.h[0].cols());
     result.model.upper_residual = result.model.lower_residual;
+    result.model.upper_residual_quadratic = result.model.lower_residual;
   }
   for (std::size_t r = 0; r < selected.size(); ++r) {
     IdentifiedMode m;

@@ -69,9 +69,12 @@ struct ModalIdOptions {
   // (0, damping_max] and its frequency in the band.
   double min_stable_fraction = 0.3;
   double damping_max = 0.2;
-  // LSFD residual terms (real, in receptance: lower LR / (jw)^2, upper UR).
+  // LSFD residual terms, real, in receptance: lower LR / (jw)^2 (the modes below the band,
+  // a residual mass), upper UR + UR2 (jw)^2 (the modes above it: the first two terms of their
+  // expansion in w / w_r, a residual flexibility and its growth towards the next mode).
   bool lower_residual = true;
   bool upper_residual = true;
+  bool upper_residual_quadratic = true;
   // A coherence above this is taken as this (a coherence of 1 would be an infinite weight).
   double coherence_max = 0.9999;
 };
@@ -114,15 +117,16 @@ struct SelectedPole {
 
 // Poles with fixed residues: the identified model of the FRFs.
 //   receptance H(w) = sum_r [ R_r / (jw - lambda_r) + conj(R_r) / (jw - conj(lambda_r)) ]
-//                     + LR / (jw)^2 + UR,
+//                     + LR / (jw)^2 + UR + UR2 (jw)^2,
 // mobility jw H, accelerance (jw)^2 H. R_r (m/N/s), LR ((m/N)(rad/s)^2, the inverse of a
-// residual mass) and UR (m/N, a residual flexibility) are receptance terms whatever the measured
-// type.
+// residual mass), UR (m/N, a residual flexibility) and UR2 ((m/N)(s/rad)^2) are receptance
+// terms whatever the measured type.
 struct ModalModel {
-  std::vector<std::complex<double>> poles;  // rad/s, Im > 0
-  std::vector<Eigen::MatrixXcd> residues;   // per pole: outputs x inputs
-  Eigen::MatrixXd lower_residual;           // outputs x inputs (zero when not fitted)
-  Eigen::MatrixXd upper_residual;           // outputs x inputs (zero when not fitted)
+  std::vector<std::complex<double>> poles;   // rad/s, Im > 0
+  std::vector<Eigen::MatrixXcd> residues;    // per pole: outputs x inputs
+  Eigen::MatrixXd lower_residual;            // outputs x inputs (zero when not fitted)
+  Eigen::MatrixXd upper_residual;            // outputs x inputs (zero when not fitted)
+  Eigen::MatrixXd upper_residual_quadratic;  // outputs x inputs (zero when not fitted)
   // H at one line, outputs x inputs. Throws std::invalid_argument for a frequency <= 0.
   Eigen::MatrixXcd evaluate(double frequency_hz, FrfType type) const;
 };

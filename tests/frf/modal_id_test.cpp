@@ -153,6 +153,8 @@ Errors compare(const ModalIdResult& r, const std::vector<ReferenceMode>& ref,
     const double ef = std::abs(id->frequency_hz - m.frequency_hz) / m.frequency_hz;
     const double ez = std::abs(id->damping_ratio - m.damping_ratio) / m.damping_ratio;
     const double mac = modal_assurance(id->shape, shape);
+    // For Ni > 1 the shape is the residue matrix's dominant singular direction, scaled by its
+    // singular value: not the residue of one input (checked by the two-input test instead).
     const double er = (id->shape - residue).norm() / residue.norm();
     std::printf(
         "%s: %.4f Hz (ref %.4f, %.2e), zeta %.5f (ref %.5f, %.2e), MAC %.7f, residue %.2e, "
@@ -198,6 +200,237 @@ TEST(ModalId, NoiseFreeChainGivesFrequenciesDampingRatiosAndShapes) {
   const double es = synthesis_error(r, frf);
   std::printf("synthesis error %.2e of max |H|\n", es);
   EXPECT_LT(es, 0.01);
+}
+
+TEST(ModalId, NoiseFreeAccelerancesAtSixProbesGiveTheSameModes) {
+  // P1..P6 are combinations of the three DOFs, the FRF is accelerance: the residues are still
+  // those of the receptance (ModalModel), so they are compared with the same reference.
+  const Chain s = main_chain();
+  const auto ref = reference_modes(s, 1);
+  const Eigen::MatrixXd obs = six_probes();
+  const MeasuredFrf frf = chain_frf(s, obs, {1}, FrfType::accelerance);
+  const ModalIdResult r = identify_modes(frf);
+  const Errors e = compare(r, ref, obs, "noise-free accelerance, 6 probes");
+  EXPECT_LT(e.frequency, 1e-3);
+  EXPECT_LT(e.damping, 0.02);
+  EXPECT_GT(e.mac, 0.999);
+  EXPECT_LT(e.residue, 0.01);
+  EXPECT_LT(synthesis_error(r, frf), 0.01);
+}
+
+TEST(ModalId, TwoPercentNoiseKeepsFrequenciesDampingAndShapesWithinTheirBounds) {
+  // 2 % proportional complex Gaussian noise on every line of the six mobilities, three seeds.
+  // Bounds of the task: 0.5 % in frequency, 15 % in damping, MAC > 0.99.
+  const Chain s = main_chain();
+  const auto ref = reference_modes(s, 1);
+  const Eigen::MatrixXd obs = six_probes();
+  Errors worst;
+  for (unsigned seed : {1u, 2u, 3u}) {
+    MeasuredFrf frf = chain_frf(s, obs, {1}, FrfType::mobility);
+    add_noise(frf, 0.02, seed);
+    const ModalIdResult r = identify_modes(frf);
+    const Errors e = compare(r, ref, obs, ("2 % noise, seed " + std::to_string(seed)).c_str());
+    worst.frequency = std::max(worst.frequency, e.frequency);
+    worst.damping = std::max(worst.damping, e.damping);
+    worst.mac = std::min(worst.mac, e.mac);
+  }
+  std::printf("2 %% noise, worst of 3 seeds: frequency %.2e, damping %.2e, MAC %.5f\n",
+              worst.frequency, worst.damping, worst.mac);
+  EXPECT_LT(worst.frequency, 0.005);
+  EXPECT_LT(worst.damping, 0.15);
+  EXPECT_GT(worst.mac, 0.99);
+}
+
+TEST(ModalId, InverseVarianceWeightsTakeBadLinesDown) {
+  // Noise of 1 % at most lines and of 15 % at one line in four, at random (like lines spoilt by
+  // hum or a rattle); given the variance (or the coherence g^2 = 1 / (1 + sigma^2) that an H1
+  // estimate of such noise shows), the weights take the bad lines down and the damping ratios
+  // come out closer than with unit weights, within the 2 % noise bounds.
+  const Chain s = main_chain();
+  const auto ref = reference_modes(s, 1);
+  const Eigen::MatrixXd obs = six_probes();
+  MeasuredFrf frf = chain_frf(s, obs, {1}, FrfType::receptance);
+  std::mt19937 gen(5);
+  std::normal_distribution<double> e(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (std::size_t k = 0; k < frf.h.size(); ++k) {
+    const double sigma = u(gen) < 0.25 ? 0.15 : 0.01;
+    Eigen::MatrixXd var(frf.h[k].rows(), 1), coh(frf.h[k].rows(), 1);
+    for (Eigen::Index o = 0; o < frf.h[k].rows(); ++o) {
+      var(o, 0) = sigma * sigma * std::norm(frf.h[k](o, 0));
+      coh(o, 0) = 1.0 / (1.0 + sigma * sigma);
+      const double a = e(gen), b = e(gen);
+      frf.h[k](o, 0) *= 1.0 + sigma * Complex(a, b) / std::sqrt(2.0);
+    }
+    frf.variance.push_back(var);
+    frf.coherence.push_back(coh);
+  }
+  MeasuredFrf unit = frf, with_variance = frf, with_coherence = frf;
+  unit.variance.clear();
+  unit.coherence.clear();
+  with_variance.coherence.clear();
+  with_coherence.variance.clear();
+  const Errors eu = compare(identify_modes(unit), ref, obs, "bad lines, unit weights");
+  const Errors ev = compare(identify_modes(with_variance), ref, obs, "bad lines, variance");
+  const Errors ec = compare(identify_modes(with_coherence), ref, obs, "bad lines, coherence");
+  EXPECT_LT(ev.damping, eu.damping);
+  EXPECT_LT(ec.damping, eu.damping);
+  for (const Errors& x : {ev, ec}) {
+    EXPECT_LT(x.frequency, 0.005);
+    EXPECT_LT(x.damping, 0.15);
+    EXPECT_GT(x.mac, 0.99);
+  }
+}
+
+TEST(ModalId, TwoModesTwoPercentApartAreBothFound) {
+  // ground -K- m1 -kc- m2 -kc- m3 -K- ground, nearly symmetric: an antisymmetric mode of the
+  // outer masses and a symmetric one about 2 % above it (checked below), the third one lower.
+  // Force at m1 (a force at m2 would not excite the antisymmetric mode); damping 0.6 .. 1 %, so
+  // the half-power bands (2 zeta f) overlap.
+  Chain s;
+  s.m << 1.0, 1.0, 1.02;
+  s.k << 15791.0, 2300.0, 2300.0;
+  s.k4 = 15791.0;
+  s.c << 2.5, 0.0, 0.0;
+  s.c4 = 1.5;
+  const auto ref = reference_modes(s, 0);
+  ASSERT_EQ(ref.size(), 3u);
+  const double gap = ref[2].frequency_hz / ref[1].frequency_hz - 1.0;
+  std::printf("close modes: %.4f and %.4f Hz, %.2f %% apart\n", ref[1].frequency_hz,
+              ref[2].frequency_hz, 100 * gap);
+  ASSERT_GT(gap, 0.015);
+  ASSERT_LT(gap, 0.025);
+  const Eigen::MatrixXd obs = Eigen::MatrixXd::Identity(3, 3);
+  MeasuredFrf frf = chain_frf(s, obs, {0}, FrfType::receptance);
+  const ModalIdResult r = identify_modes(frf);
+  const Errors e = compare(r, ref, obs, "close modes, noise-free");
+  EXPECT_LT(e.frequency, 1e-3);
+  EXPECT_LT(e.damping, 0.02);
+  EXPECT_GT(e.mac, 0.999);
+  add_noise(frf, 0.02, 9);
+  const Errors en = compare(identify_modes(frf), ref, obs, "close modes, 2 % noise");
+  EXPECT_LT(en.frequency, 0.005);
+  EXPECT_LT(en.damping, 0.15);
+  EXPECT_GT(en.mac, 0.99);
+}
+
+TEST(ModalId, ModeAboveTheBandIsNotReportedAndTheOthersStayAccurate) {
+  // Band 0.5 .. 30 Hz of the main chain: its third mode (38.4 Hz) is outside; the two inside
+  // are found as accurately, the third's contribution taken by the upper residual.
+  const Chain s = main_chain();
+  auto ref = reference_modes(s, 1);
+  ASSERT_GT(ref[2].frequency_hz, 30.0);
+  const Eigen::MatrixXd obs = six_probes();
+  const MeasuredFrf frf = chain_frf(s, obs, {1}, FrfType::receptance);
+  ModalIdOptions opt;
+  opt.band_max_hz = 30.0;
+  const ModalIdResult r = identify_modes(frf, opt);
+  EXPECT_EQ(r.frequency_hz.back(), 30.0);
+  for (const IdentifiedMode& m : r.modes) EXPECT_LE(m.frequency_hz, 30.0);
+  ref.pop_back();
+  const Errors e = compare(r, ref, obs, "band 0.5 .. 30 Hz");
+  EXPECT_LT(e.frequency, 1e-3);
+  EXPECT_LT(e.damping, 0.02);
+  EXPECT_GT(e.mac, 0.999);
+  EXPECT_LT(synthesis_error(r, frf), 0.01);
+}
+
+TEST(ModalId, PhysicalPolesAreStableFromSomeOrderOn) {
+  // In the diagram of the noise-free six probes, each reference pole has, from some order n0 on,
+  // a pole within 0.1 % in frequency flagged stable in frequency, damping and vector at every
+  // order up to the highest.
+  const Chain s = main_chain();
+  const auto ref = reference_modes(s, 1);
+  const MeasuredFrf frf = chain_frf(s, six_probes(), {1}, FrfType::receptance);
+  const ModalIdOptions opt;
+  const StabilizationDiagram d = stabilization_diagram(frf, opt);
+  ASSERT_EQ(d.orders.size(), static_cast<std::size_t>(opt.order_max - opt.order_min + 1));
+  for (const ReferenceMode& m : ref) {
+    int n0 = -1;  // first order of the final stable run
+    for (const DiagramOrder& order : d.orders) {
+      bool stable = false;
+      for (const DiagramPole& p : order.poles)
+        stable = stable ||
+                 (p.stable() && std::abs(p.frequency_hz - m.frequency_hz) <= 1e-3 * m.frequency_hz);
+      if (!stable) n0 = -1;
+      if (stable && n0 < 0) n0 = order.order;
+    }
+    std::printf("%.4f Hz: stable at every order from %d to %d\n", m.frequency_hz, n0,
+                opt.order_max);
+    EXPECT_GT(n0, 0) << m.frequency_hz << " Hz is not stable at the highest order";
+    EXPECT_LE(n0, 20) << m.frequency_hz << " Hz";
+  }
+  // The lowest order has nothing to compare with: nothing is stable there.
+  for (const DiagramPole& p : d.orders.front().poles) EXPECT_FALSE(p.stable());
+}
+
+TEST(ModalId, TwoInputsGiveTheModesAndRankOneResidues) {
+  // Poly-reference: forces at m1 and m3 (Ni = 2). The residue matrix of mode r is
+  // phi_r phi_r^T B / a_r, rank one: the shape is compared by MAC and the participation with the
+  // reference's input entries phi_r(input).
+  const Chain s = main_chain();
+  const auto ref = reference_modes(s, 0);
+  const Eigen::MatrixXd obs = Eigen::MatrixXd::Identity(3, 3);
+  const MeasuredFrf frf = chain_frf(s, obs, {0, 2}, FrfType::receptance);
+  const ModalIdResult r = identify_modes(frf);
+  const Errors e = compare(r, ref, obs, "two inputs");
+  EXPECT_LT(e.frequency, 1e-3);
+  EXPECT_LT(e.damping, 0.02);
+  EXPECT_GT(e.mac, 0.999);
+  const auto ref2 = reference_modes(s, 2);
+  double worst = 0.0;
+  for (std::size_t j = 0; j < ref.size(); ++j) {
+    const IdentifiedMode* id = find_mode(r, ref[j].frequency_hz, 0.01);
+    ASSERT_NE(id, nullptr);
+    const Eigen::Vector2cd p_ref(ref[j].shape[0], ref[j].shape[2]);
+    EXPECT_GT(modal_assurance(id->participation.conjugate(), p_ref.conjugate()), 0.999);
+    // The residue matrix (3 x 2) against the closed-form residues of both inputs.
+    const std::size_t idx = static_cast<std::size_t>(id - r.modes.data());
+    Eigen::MatrixXcd res_ref(3, 2);
+    res_ref << ref[j].residue, ref2[j].residue;
+    worst = std::max(worst, (r.model.residues[idx] - res_ref).norm() / res_ref.norm());
+    EXPECT_LT(std::abs(id->shape.norm() * id->participation.norm() - res_ref.norm()),
+              0.01 * res_ref.norm());  // rank one: R = shape participation^T
+  }
+  std::printf("two inputs: worst residue matrix error %.2e\n", worst);
+  EXPECT_LT(worst, 0.01);
+  EXPECT_LT(synthesis_error(r, frf), 0.01);
+}
+
+TEST(ModalId, BadInputIsRefusedByName) {
+  const Chain s = main_chain();
+  const MeasuredFrf good =
+      chain_frf(s, Eigen::MatrixXd::Identity(3, 3), {1}, FrfType::receptance, 0.5, 60.0, 0.5);
+  const auto refused = [](const MeasuredFrf& frf, const ModalIdOptions& opt, const char* text) {
+    try {
+      (void)identify_modes(frf, opt);
+      ADD_FAILURE() << "accepted; expected: " << text;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what();
+    }
+  };
+  MeasuredFrf bad = good;
+  bad.frequency_hz[3] = bad.frequency_hz[2];
+  refused(bad, {}, "line 3 (1.5 Hz): lines are not increasing");
+  bad = good;
+  bad.h[7](1, 0) = Complex(NAN, 0.0);
+  refused(bad, {}, "line 7 (4 Hz): FRF has a non-finite entry");
+  bad = good;
+  bad.h[5].resize(2, 1);
+  refused(bad, {}, "line 5 (3 Hz): FRF is 2 x 1, the first line's 3 x 1");
+  bad = good;
+  bad.coherence.assign(bad.h.size(), Eigen::MatrixXd::Constant(3, 1, 1.5));
+  refused(bad, {}, "line 0 (0.5 Hz): coherence outside [0, 1]");
+  ModalIdOptions opt;
+  opt.order_max = 1;
+  refused(good, opt, "order_max 1 is below order_min 2");
+  opt = {};
+  opt.band_max_hz = 10.0;
+  refused(good, opt, "holds 20 lines, order 60 needs at least 61");
+  opt = {};
+  opt.mac_min = 0.0;
+  refused(good, opt, "mac_min 0 is not > 0");
+  EXPECT_THROW((void)fit_residues(good, {Complex(-1.0, -60.0)}), std::invalid_argument);
 }
 
 }  // namespace
