@@ -2,13 +2,21 @@
 // closed form of tests/frf/modal_id_test.cpp's main chain, six probes, 2 % noise) at `lines`
 // lines from 0.05 Hz to 50 Hz, orders 2..order_max; the time of each step, best of `repeats`.
 //   modal_id_bench [lines=1000] [order_max=60] [repeats=3]
+// Or the modes identified from the frf.csv that `mowersim frf` writes (mobility by default; the
+// columns <P>_re, <P>_im of every response), with their time:
+//   modal_id_bench FILE.csv [receptance|mobility|accelerance] [noise=0]
+// (noise: relative complex Gaussian noise added to every value, seed 1, as in the tests).
 #include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "master/analysis/modal_id.hpp"
 
@@ -41,6 +49,32 @@ MeasuredFrf six_probe_frf(int lines) {
   return frf;
 }
 
+// frf.csv of `mowersim frf` (docs/frf.md): frequency_hz, then 4 columns per response.
+MeasuredFrf read_frf_csv(const std::string& path, mowersim::analysis::FrfType type) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot be opened");
+  std::string line;
+  std::getline(in, line);
+  MeasuredFrf frf;
+  frf.type = type;
+  int row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    std::stringstream s(line);
+    std::string cell;
+    std::vector<double> v;
+    while (std::getline(s, cell, ',')) v.push_back(std::stod(cell));
+    if (v.size() < 5 || (v.size() - 1) % 4 != 0)
+      throw std::runtime_error(path + ":" + std::to_string(row) + ": not 1 + 4 n columns");
+    const int n = static_cast<int>(v.size() - 1) / 4;
+    Eigen::MatrixXcd h(n, 1);
+    for (int o = 0; o < n; ++o) h(o, 0) = Complex(v[1 + 4 * o], v[2 + 4 * o]);
+    frf.frequency_hz.push_back(v[0]);
+    frf.h.push_back(h);
+  }
+  return frf;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -49,6 +83,31 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 int main(int argc, char** argv) {
   using namespace mowersim::analysis;
+  if (argc > 1 && std::string(argv[1]).find(".csv") != std::string::npos) {
+    const std::string t = argc > 2 ? argv[2] : "mobility";
+    const FrfType type = t == "receptance"    ? FrfType::receptance
+                         : t == "accelerance" ? FrfType::accelerance
+                                              : FrfType::mobility;
+    MeasuredFrf frf = read_frf_csv(argv[1], type);
+    const double noise = argc > 3 ? std::atof(argv[3]) : 0.0;
+    std::mt19937 gen(1);
+    std::normal_distribution<double> e(0.0, 1.0);
+    for (auto& h : frf.h)
+      for (Eigen::Index o = 0; o < h.rows(); ++o) {
+        const double a = e(gen), b = e(gen);
+        h(o, 0) *= 1.0 + noise * Complex(a, b) / std::sqrt(2.0);
+      }
+    const auto t0 = std::chrono::steady_clock::now();
+    const ModalIdResult r = identify_modes(frf);
+    const double s = seconds_since(t0);
+    std::printf("%zu FRFs x %zu lines (%g .. %g Hz), orders 2..60: %.3f s, %zu modes\n",
+                static_cast<std::size_t>(frf.h[0].rows()), frf.h.size(), frf.frequency_hz.front(),
+                frf.frequency_hz.back(), s, r.modes.size());
+    std::printf("frequency_hz,damping_ratio,stability_count\n");
+    for (const IdentifiedMode& m : r.modes)
+      std::printf("%.4f,%.5f,%d\n", m.frequency_hz, m.damping_ratio, m.stability_count);
+    return 0;
+  }
   const int lines = argc > 1 ? std::atoi(argv[1]) : 1000;
   const int order_max = argc > 2 ? std::atoi(argv[2]) : 60;
   const int repeats = argc > 3 ? std::atoi(argv[3]) : 3;
