@@ -207,8 +207,13 @@ StabilizationDiagram stabilization_diagram(const MeasuredFrf& frf, const ModalId
   diagram.band_max_hz = d.frequency_hz.back();
   diagram.lines = lines;
   // Sampling-time trick: the last line at the Nyquist angle pi.
-  diagram.dt = 1.0 / (2.0 * d.frequency_hz.back());
-  const double dt = diagram.dt;
+  const double f_first = d.frequency_hz.front(), f_last = d.frequency_hz.back();
+  diagram.shift_hz = 0.0;
+  if (opt.band_mapping == BandMapping::shifted ||
+      (opt.band_mapping == BandMapping::automatic && f_first > 0.1 * f_last))
+    diagram.shift_hz = f_first;
+  diagram.dt = 1.0 / (2.0 * (f_last - diagram.shift_hz));
+  const double dt = diagram.dt, w0 = kTwoPi * diagram.shift_hz;
 
   // Reduced normal equations (Guillaume et al. 2003): per output o
   //   R_o = Re(X_o^H X_o), S_o = Re(X_o^H Y_o), T_o = Re(Y_o^H Y_o),
@@ -224,7 +229,8 @@ StabilizationDiagram stabilization_diagram(const MeasuredFrf& frf, const ModalId
   const int lags = 2 * pmax + 1, qmax = (pmax + 1) * ni, terms = 1 + ni + ni * ni;
   Eigen::MatrixXcd lag_basis(lags, lines);  // Omega_k^(lag - pmax)
   for (int k = 0; k < lines; ++k)
-    for (int l = 0; l < lags; ++l) lag_basis(l, k) = std::polar(1.0, (l - pmax) * d.omega[k] * dt);
+    for (int l = 0; l < lags; ++l)
+      lag_basis(l, k) = std::polar(1.0, (l - pmax) * (d.omega[k] - w0) * dt);
   // The columns of order p are the first ones of order pmax, so the matrices are built once for
   // pmax and each order takes their leading blocks. With R_o = L_o L_o^T (Cholesky; L_o of
   // order p is the leading block of L_o of pmax) and G_o = L_o^-1 S_o (forward substitution:
@@ -254,7 +260,15 @@ StabilizationDiagram stabilization_diagram(const MeasuredFrf& frf, const ModalId
             t_sum(r * ni + i, s * ni + i2) += c(l, 1 + ni + i * ni + i2);
         }
       }
+    // With the band on a small arc (BandMapping::from_zero and a band far from 0 Hz) the high
+    // powers of Omega are nearly dependent on the lines and R_o can be singular to rounding:
+    // then a ridge of 1e-10 of its diagonal keeps the factorisation defined (it only damps
+    // numerator components that the lines do not see).
     Eigen::LLT<Eigen::MatrixXd> llt(rr);
+    if (llt.info() != Eigen::Success) {
+      rr.diagonal().array() += 1e-10 * rr(0, 0);
+      llt.compute(rr);
+    }
     if (llt.info() != Eigen::Success)
       fail("output " + std::to_string(o) + ": the basis of order " + std::to_string(pmax) +
            " is singular on the " + std::to_string(lines) + " lines of the band (lower order_max)");
@@ -297,7 +311,7 @@ StabilizationDiagram stabilization_diagram(const MeasuredFrf& frf, const ModalId
       // One pole of each conjugate pair (0 < arg z < pi); real z carry no oscillation.
       if (!(z.imag() > 1e-12 * std::abs(z))) continue;
       DiagramPole pole;
-      pole.pole = std::log(z) / dt;
+      pole.pole = std::log(z) / dt + Complex(0.0, w0);
       pole.frequency_hz = std::abs(pole.pole) / kTwoPi;
       pole.damping_ratio = -pole.pole.real() / std::abs(pole.pole);
       // Residue direction of H = B A^-1 at the pole: B(z) v u^T with v and u the right and

@@ -48,11 +48,23 @@ struct MeasuredFrf {
   std::vector<Eigen::MatrixXd> coherence;
 };
 
+// How the band's lines are put on the unit circle, Omega = exp(j (w - w0) dt),
+// dt = 1 / (2 (f_last - f0)):
+//   from_zero: f0 = 0, the band on [pi f_first / f_last, pi] (the usual PolyMAX basis);
+//   shifted: f0 = f_first, the band on [0, pi]; the real coefficients then also fit the band's
+//     mirror image conj H(2 w0 - w), whose poles are the conjugates of the shifted physical
+//     ones (dropped), while the physical poles' own conjugates (at -w - w0) are left to the
+//     extra orders. For a band that starts far from 0 Hz: on a small arc the powers of Omega
+//     are nearly dependent and the high orders are ill-conditioned.
+//   automatic: shifted if f_first > 0.1 f_last, else from_zero.
+enum class BandMapping { automatic, from_zero, shifted };
+
 struct ModalIdOptions {
   // Band: only the lines in [band_min_hz, band_max_hz] are used; 0 = from the first / to the
   // last line.
   double band_min_hz = 0.0;
   double band_max_hz = 0.0;
+  BandMapping band_mapping = BandMapping::automatic;
   // Model orders (the degree p of the denominator A; order p gives p Ni poles, that is up to
   // p Ni / 2 modes). All orders from order_min to order_max are solved.
   int order_min = 2;
@@ -100,8 +112,9 @@ struct DiagramOrder {
 struct StabilizationDiagram {
   double band_min_hz = 0.0;  // the first and last line used
   double band_max_hz = 0.0;
-  int lines = 0;    // lines used
-  double dt = 0.0;  // s, of the z-domain basis
+  int lines = 0;          // lines used
+  double dt = 0.0;        // s, of the z-domain basis
+  double shift_hz = 0.0;  // f0 of the mapping (BandMapping)
   std::vector<DiagramOrder> orders;
 };
 

@@ -335,6 +335,32 @@ TEST(ModalId, ModeAboveTheBandIsNotReportedAndTheOthersStayAccurate) {
   EXPECT_LT(synthesis_error(r, frf), 0.01);
 }
 
+TEST(ModalId, BandFarFromZeroIsShiftedAndGivesOnlyItsModes) {
+  // Band 15 .. 45 Hz with 2 % noise: the 9.3 Hz mode below it is not reported, the two inside
+  // are found within the noise bounds; the automatic mapping shifts the band to start at 0 (the
+  // unshifted basis is singular to rounding at order 60 on that arc, docs/modal_id.md).
+  const Chain s = main_chain();
+  auto ref = reference_modes(s, 1);
+  ASSERT_LT(ref[0].frequency_hz, 15.0);
+  const Eigen::MatrixXd obs = six_probes();
+  MeasuredFrf frf = chain_frf(s, obs, {1}, FrfType::receptance);
+  add_noise(frf, 0.02, 4);
+  ModalIdOptions opt;
+  opt.band_min_hz = 15.0;
+  opt.band_max_hz = 45.0;
+  const ModalIdResult r = identify_modes(frf, opt);
+  EXPECT_NEAR(r.diagram.shift_hz, 15.0, 1e-9);
+  for (const IdentifiedMode& m : r.modes) EXPECT_GE(m.frequency_hz, 15.0);
+  ref.erase(ref.begin());
+  const Errors e = compare(r, ref, obs, "band 15 .. 45 Hz, 2 % noise");
+  EXPECT_LT(e.frequency, 0.005);
+  EXPECT_LT(e.damping, 0.15);
+  // 0.98, not 0.99: the 9.3 Hz mode, 0.62 times the band's start, is left to the lower residual
+  // LR / (jw)^2 alone, the first term of its expansion; the next (w_r / w)^2 = 0.39 at 15 Hz
+  // costs the 25 Hz shape (measured MAC 0.986; docs/modal_id.md, "Limits").
+  EXPECT_GT(e.mac, 0.98);
+}
+
 TEST(ModalId, PhysicalPolesAreStableFromSomeOrderOn) {
   // In the diagram of the noise-free six probes, each reference pole has, from some order n0 on,
   // a pole within 0.1 % in frequency flagged stable in frequency, damping and vector at every
