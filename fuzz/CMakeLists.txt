@@ -1,12 +1,13 @@
 # Fuzzing of every reader of outside data (docs/hardening.md). The feeding code is built in
 # every configuration, since the regression test of the findings uses it; the libFuzzer
 # executables only with MOWERSIM_FUZZ=ON (clang, build-fuzz/, scripts/fuzz).
-set(MOWERSIM_FUZZ_TARGETS model_description ssd ssv archive matrix_market resource CACHE INTERNAL "")
+set(MOWERSIM_FUZZ_TARGETS model_description ssd ssv archive matrix_market resource uff58
+  modal_table CACHE INTERNAL "")
 
 add_library(mowersim_fuzz_feed STATIC feed.cpp)
 target_compile_definitions(mowersim_fuzz_feed PRIVATE MOWERSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(mowersim_fuzz_feed PUBLIC mowersim_system mowersim_import
-  mowersim_plate_resource PkgConfig::LIBZIP)
+  mowersim_plate_resource mowersim_frf mowersim_cli PkgConfig::LIBZIP)
 
 if(MOWERSIM_FUZZ)
   set(all)

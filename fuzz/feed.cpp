@@ -2,6 +2,8 @@
 
 #include <zip.h>
 
+#include <pugixml.hpp>
+
 #include <Eigen/SparseCore>
 #include <cstdlib>
 #include <cstring>
@@ -14,9 +16,11 @@
 
 #include "components/plate/matrix_market.hpp"
 #include "components/plate/resource.hpp"
+#include "master/cli/modes_command.hpp"
 #include "master/import/archive.hpp"
 #include "master/import/model_description.hpp"
 #include "master/import/temp_dir.hpp"
+#include "master/io/uff58.hpp"
 #include "master/system/ssd_reader.hpp"
 
 namespace mowersim::fuzz {
@@ -41,9 +45,36 @@ void write_file(const fs::path& p, std::string_view data) {
   if (!out) throw std::runtime_error("fuzz setup: cannot write " + p.string());
 }
 
-// An FMU that holds only its modelDescription.xml: all that the SSD reader unpacks.
+// A model description without what the SSD reader does not use: comments, the optional
+// `description` attributes and the ModelStructure's optional dependency lists. RigidBody's
+// 82 kB become about 30 kB; parsing them was most of the time of every input of the ssd and
+// ssv targets that got as far as its components (docs/hardening.md, "Executions").
+std::string slim_description(const fs::path& file) {
+  pugi::xml_document doc;
+  if (!doc.load_file(file.c_str())) throw std::runtime_error("fuzz setup: cannot parse " + file.string());
+  std::vector<pugi::xml_node> stack{doc.document_element()};
+  while (!stack.empty()) {
+    pugi::xml_node n = stack.back();
+    stack.pop_back();
+    for (const char* a : {"description", "dependencies", "dependenciesKind"}) n.remove_attribute(a);
+    for (pugi::xml_node c = n.first_child(); c;) {
+      const pugi::xml_node next = c.next_sibling();
+      if (c.type() == pugi::node_comment) {
+        n.remove_child(c);
+      } else if (c.type() == pugi::node_element) {
+        stack.push_back(c);
+      }
+      c = next;
+    }
+  }
+  std::ostringstream out;
+  doc.save(out, "", pugi::format_raw);
+  return out.str();
+}
+
+// An FMU that holds only its (slimmed) modelDescription.xml: all that the SSD reader unpacks.
 void write_description_only_fmu(const fs::path& fmu, const fs::path& description) {
-  const std::string text = read_file(description);
+  const std::string text = slim_description(description);
   int err = 0;
   zip_t* z = zip_open(fmu.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
   if (z == nullptr) throw std::runtime_error("fuzz setup: cannot create " + fmu.string());
@@ -191,6 +222,36 @@ class ResourceTarget : public Target {
   }
 };
 
+// A UFF file of measured FRFs (dataset 58), parsed from memory with the scratch file's name:
+// read_uff58 is this plus reading the file.
+class Uff58Target : public Target {
+ public:
+  Outcome feed(std::string_view data) override {
+    try {
+      (void)io::parse_uff58(std::string(data), (scratch_.path() / "input.uff").string());
+      return Outcome::accepted;
+    } catch (const io::UffError& e) {
+      return refused(e.what(), scratch_.path());
+    }
+  }
+};
+
+// A modal table (CSV, `mode,<column>_hz,...`), as `mowersim modes --reference` and `mowersim
+// calibrate` read it. Its reader refuses with std::runtime_error.
+class ModalTableTarget : public Target {
+ public:
+  Outcome feed(std::string_view data) override {
+    const fs::path file = scratch_.path() / "table.csv";
+    write_file(file, data);
+    try {
+      (void)cli::read_modal_table(file);
+      return Outcome::accepted;
+    } catch (const std::runtime_error& e) {
+      return refused(e.what(), scratch_.path());
+    }
+  }
+};
+
 std::unique_ptr<Target> make(const std::string& name) {
   if (name == "model_description") return std::make_unique<ModelDescriptionTarget>();
   if (name == "ssd") return std::make_unique<SystemTarget>(false);
@@ -198,14 +259,17 @@ std::unique_ptr<Target> make(const std::string& name) {
   if (name == "archive") return std::make_unique<ArchiveTarget>();
   if (name == "matrix_market") return std::make_unique<MatrixMarketTarget>();
   if (name == "resource") return std::make_unique<ResourceTarget>();
+  if (name == "uff58") return std::make_unique<Uff58Target>();
+  if (name == "modal_table") return std::make_unique<ModalTableTarget>();
   throw std::invalid_argument("unknown fuzz target '" + name + "'");
 }
 
 }  // namespace
 
 const std::vector<std::string>& target_names() {
-  static const std::vector<std::string> names = {"model_description", "ssd",           "ssv",
-                                                 "archive",           "matrix_market", "resource"};
+  static const std::vector<std::string> names = {
+      "model_description", "ssd", "ssv", "archive", "matrix_market", "resource", "uff58",
+      "modal_table"};
   return names;
 }
 
