@@ -1,6 +1,7 @@
 #include "master/cli/checks.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -8,6 +9,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <set>
 #include <stdexcept>
 
 #include "master/cli/commands.hpp"
@@ -29,9 +32,13 @@ std::string point(const Eigen::Vector3d& p) {
 }  // namespace
 
 void check_input_file(const std::filesystem::path& path, const std::string& what) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw std::runtime_error("cannot read " + what + " " + path.string() + ": it is a folder");
+  const std::string where = "cannot read " + what + " " + path.string() + ": ";
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) throw std::runtime_error(where + std::strerror(errno));
+  if (S_ISDIR(st.st_mode)) throw std::runtime_error(where + "it is a folder");
+  if (!S_ISREG(st.st_mode)) {
+    throw std::runtime_error(where + "it is not a regular file (" +
+                             (S_ISFIFO(st.st_mode) ? "a FIFO" : "a device or socket") + ")");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
@@ -74,6 +81,86 @@ void check_stop_time(double stop_time, double step) {
                             steps, below, below) +
                      format(" or %g s, or a --step that divides it", above));
   }
+}
+
+void check_positive_option(const char* option, double value, const char* unit) {
+  if (!(value > 0.0) || !std::isfinite(value)) {
+    throw UsageError(std::string(option) + " must be positive and finite, got " +
+                     format("%g", value) + " " + unit);
+  }
+}
+
+void check_system(const system::SystemSpec& spec) {
+  const std::string file = spec.file.string();
+  auto port = [](const system::PortRef& r) {
+    return r.is_ground() ? std::string("ground") : r.component + "." + r.port;
+  };
+  std::map<std::pair<std::string, std::string>, const system::JointSpec*> pairs;
+  for (const auto& j : spec.joints) {
+    std::pair<std::string, std::string> key{port(j.a), port(j.b)};
+    if (key.second < key.first) std::swap(key.first, key.second);
+    const auto [it, added] = pairs.emplace(key, &j);
+    if (!added) {
+      throw std::runtime_error(file + ":" + std::to_string(j.line) + ": joint '" + j.name +
+                               "' joins " + key.first + " and " + key.second +
+                               ", as joint '" + it->second->name + "' (line " +
+                               std::to_string(it->second->line) +
+                               ") does; give one joint between two ports (one bushing holds "
+                               "the sum of two stiffnesses)");
+    }
+  }
+  if (!spec.gravity) return;
+  // Components connected to the ground: a tire, or a joint to the ground, and everything
+  // joined to them (a breadth-first search over the joints).
+  std::set<std::string> supported;
+  std::vector<std::string> queue;
+  for (const auto& c : spec.components) {
+    if (c.fmu.stem().string().rfind("Tire", 0) == 0) queue.push_back(c.name);
+  }
+  for (const auto& j : spec.joints) {
+    if (j.a.is_ground() && !j.b.is_ground()) queue.push_back(j.b.component);
+    if (j.b.is_ground() && !j.a.is_ground()) queue.push_back(j.a.component);
+  }
+  while (!queue.empty()) {
+    const std::string c = queue.back();
+    queue.pop_back();
+    if (!supported.insert(c).second) continue;
+    for (const auto& j : spec.joints) {
+      if (j.a.is_ground() || j.b.is_ground()) continue;
+      if (j.a.component == c) queue.push_back(j.b.component);
+      if (j.b.component == c) queue.push_back(j.a.component);
+    }
+  }
+  for (const auto& c : spec.components) {
+    if (supported.count(c.name)) continue;
+    const std::string why =
+        supported.empty() ? "the system has no tire and no joint to the ground, so nothing"
+                          : "no chain of joints connects component '" + c.name +
+                                "' to the ground or to a tire, so it";
+    throw std::runtime_error(file + ":" + std::to_string(c.line) + ": component '" + c.name +
+                             "' is not supported under gravity: " + why +
+                             " would fall for ever and there is no static equilibrium; join it "
+                             "to a supported component or to the ground, or set "
+                             "gravity=\"false\" for a free-floating structure");
+  }
+}
+
+std::string locate_parameter_error(const system::ComponentSpec& component,
+                                   const std::string& message) {
+  const std::string marker = "invalid parameter: ";
+  const std::size_t at = message.find(marker);
+  if (at == std::string::npos) return message;
+  const std::string named = message.substr(at + marker.size());
+  for (const auto& p : component.parameters) {
+    if (named.rfind(p.name + " ", 0) != 0 || p.file.empty()) continue;
+    std::string value = p.kind == system::ParameterValue::Kind::real ? format("%.10g", p.real)
+                        : p.kind == system::ParameterValue::Kind::boolean
+                            ? std::string(p.boolean ? "true" : "false")
+                            : "'" + p.string + "'";
+    return p.file.string() + ":" + std::to_string(p.line) + ": parameter '" + component.name +
+           "." + p.name + "' = " + value + ": " + message;
+  }
+  return message;
 }
 
 std::vector<std::string> check_joint_offsets(const system::SystemSpec& spec,

@@ -15,8 +15,32 @@
 namespace mowersim::cli {
 
 // Throws std::runtime_error "cannot read <what> <path>: <cause>" unless `path` is a readable
-// regular file (the cause from errno: no such file, permission, a folder given).
+// regular file (the cause from errno: no such file, permission, a symbolic link loop; or a
+// folder, FIFO, device or socket given). A FIFO is refused before it is opened: opening it
+// would wait for a writer for ever.
 void check_input_file(const std::filesystem::path& path, const std::string& what);
+
+// Throws UsageError "<option> must be <what>, got <value>" unless `value` is finite and
+// positive.
+void check_positive_option(const char* option, double value, const char* unit);
+
+// Checks of the system as read, before any work and before any file is written (docs/hardening.md,
+// "Bad input"). Throws std::runtime_error "<ssd>:<line>: ..." for
+// - two joints between the same two ports (in either order): a copy left behind, which
+//   over-constrains fixed joints and doubles bushings;
+// - under gravity, a component that no chain of joints connects to the ground or to a tire (a
+//   component whose FMU file name starts with "Tire", as `modes` names them, stands on the
+//   ground): it would fall for ever and has no static equilibrium. A system without any tire
+//   and without any joint to the ground is the case where no component is supported. Without
+//   gravity a free-floating structure is legitimate (free-free modes) and is not refused.
+void check_system(const system::SystemSpec& spec);
+
+// An FMU's refusal of a component's parameter values at instantiation ("invalid parameter:
+// mass must be positive and finite, got -167") names the parameter but not where its value was
+// set. If `message` names one of the parameters the system sets on `component`, returns
+// "<file>:<line>: parameter '<component>.<name>' = <value>: <message>"; otherwise `message`.
+std::string locate_parameter_error(const system::ComponentSpec& component,
+                                   const std::string& message);
 
 // Creates `folder` (and its parents) if needed and proves it writable by creating and removing a
 // probe file in it. Throws std::runtime_error naming the folder and the real cause from errno

@@ -24,7 +24,14 @@ namespace mowersim::cli {
 std::unique_ptr<coupling::Assembly> load_assembly(const system::SystemSpec& spec) {
   std::vector<std::unique_ptr<coupling::Subsystem>> subsystems;
   for (const auto& c : spec.components) {
-    subsystems.push_back(std::make_unique<coupling::FmuSubsystem>(c, spec.gravity));
+    try {
+      subsystems.push_back(std::make_unique<coupling::FmuSubsystem>(c, spec.gravity));
+    } catch (const std::exception& e) {
+      // A parameter value the FMU refuses: name the file and line that set it.
+      const std::string located = locate_parameter_error(c, e.what());
+      if (located == e.what()) throw;
+      throw std::runtime_error(located);
+    }
   }
   return std::make_unique<coupling::Assembly>(std::move(subsystems), spec.joints, spec.probes);
 }
@@ -299,6 +306,7 @@ namespace {
 std::unique_ptr<Assembly> load_checked(const std::filesystem::path& ssd, bool accept_offsets,
                                        system::SystemSpec& spec) {
   spec = system::read_ssd(ssd);
+  check_system(spec);
   auto a = load_assembly(spec);
   warn(check_joint_offsets(spec, *a, accept_offsets));
   return a;

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "master/analysis/frf.hpp"
+#include "master/cli/commands.hpp"
 #include "master/coupling/fmu_subsystem.hpp"
 #include "master/coupling/statics.hpp"
 #include "master/io/atomic_file.hpp"
@@ -112,35 +113,32 @@ std::string svg(const std::vector<double>& f, const std::vector<std::vector<Comp
 }  // namespace
 
 int run_frf(const FrfOptions& o) {
-  check_input_file(o.ssd, "system file");
-  check_output_folder(o.out);
+  // The options first (command-line errors, exit 2), then the files: nothing is created for a
+  // refused command line.
   if (o.method != "analytic") {
-    throw std::runtime_error("--method " + o.method +
-                             ": only 'analytic' is available (the sweep method is not built yet)");
+    throw UsageError("--method " + o.method +
+                     ": only 'analytic' is available (the sweep method is not built yet)");
   }
   const analysis::FrfQuantity quantity = analysis::frf_quantity(o.quantity);
-  if (!(o.resolution_hz > 0.0) || !std::isfinite(o.resolution_hz)) {
-    throw std::runtime_error("--resolution must be positive, got " +
-                             std::to_string(o.resolution_hz) + " Hz");
-  }
+  check_positive_option("--resolution", o.resolution_hz, "Hz");
   if (!(o.fmin_hz > 0.0) || !(o.fmax_hz >= o.fmin_hz) || !std::isfinite(o.fmax_hz)) {
     std::ostringstream s;
     s << "--fmin and --fmax must satisfy 0 < fmin <= fmax, got " << o.fmin_hz << " and "
       << o.fmax_hz << " Hz";
-    throw std::runtime_error(s.str());
+    throw UsageError(s.str());
   }
-  const int count =
-      static_cast<int>(std::floor((o.fmax_hz - o.fmin_hz) / o.resolution_hz + 1e-9)) + 1;
-  if (count > 1000000) throw std::runtime_error("more than 1e6 lines: raise --resolution");
+  const double span = (o.fmax_hz - o.fmin_hz) / o.resolution_hz;
+  if (span >= 1e6) throw UsageError("more than 1e6 lines: raise --resolution");
+  const int count = static_cast<int>(std::floor(span + 1e-9)) + 1;
+  check_input_file(o.ssd, "system file");
+  check_output_folder(o.out);
   std::vector<double> lines(count);
   for (int i = 0; i < count; ++i) lines[i] = o.fmin_hz + i * o.resolution_hz;
 
   const system::SystemSpec spec = system::read_ssd(o.ssd);
-  std::vector<std::unique_ptr<coupling::Subsystem>> subsystems;
-  for (const auto& c : spec.components) {
-    subsystems.push_back(std::make_unique<coupling::FmuSubsystem>(c, spec.gravity));
-  }
-  coupling::Assembly a(std::move(subsystems), spec.joints, spec.probes);
+  check_system(spec);
+  const std::unique_ptr<coupling::Assembly> assembly = load_assembly(spec);
+  coupling::Assembly& a = *assembly;
   const std::vector<std::string>& probes = a.probe_names();
   auto probe_index = [&](const std::string& name, const char* option) {
     const int i = index_of(probes, name);

@@ -177,6 +177,7 @@ std::string describe_fmu(const std::filesystem::path& file) {
 std::string describe_system(const std::filesystem::path& ssd) {
   check_input_file(ssd, "system file");
   const system::SystemSpec spec = system::read_ssd(ssd);
+  check_system(spec);
   std::ostringstream s;
   s << "system " << spec.name << " (" << spec.file.string() << "): " << spec.components.size()
     << " components, " << spec.joints.size() << " joints, " << spec.probes.size()
@@ -239,6 +240,7 @@ std::string describe_system(const std::filesystem::path& ssd) {
 
 int info(const std::filesystem::path& file) {
   const std::string ext = file.extension().string();
+  if (ext == ".fmu" || ext == ".ssd") check_input_file(file, ext == ".fmu" ? "FMU" : "system file");
   if (ext == ".fmu") {
     std::fputs(describe_fmu(file).c_str(), stdout);
   } else if (ext == ".ssd") {

@@ -322,13 +322,14 @@ Eigen::MatrixXcd shapes_at(const nlohmann::json& j, const std::vector<std::strin
 }  // namespace
 
 int modes(const ModesOptions& o) {
-  if (!(o.fmax_hz > 0.0)) throw std::runtime_error("--fmax must be positive");
+  check_positive_option("--fmax", o.fmax_hz, "Hz");
   check_input_file(o.ssd, "system file");
   if (!o.reference.empty()) check_input_file(o.reference, "reference table");
   if (!o.compare.empty()) check_input_file(o.compare, "modes file");
   check_output_folder(o.out);
   const auto start = Clock::now();
   const system::SystemSpec spec = system::read_ssd(o.ssd);
+  check_system(spec);
   const ModalSolution s = solve_named_modes(spec, o.fmax_hz, o.chassis);
   const double wall = since(start);
   std::ostringstream report;
@@ -509,11 +510,15 @@ std::string parameter_unit(const std::string& parameter) {
 
 int calibrate(const CalibrateOptions& o) {
   if (o.parameters.empty()) throw std::runtime_error("--parameters: at least one parameter is needed");
+  check_positive_option("--fmax", o.fmax_hz, "Hz");
+  if (o.max_iterations < 1)
+    throw UsageError("--max-iterations must be at least 1, got " + std::to_string(o.max_iterations));
   check_input_file(o.ssd, "system file");
   check_input_file(o.targets, "targets table");
   check_output_folder(o.out);
   const auto start = Clock::now();
   system::SystemSpec spec = system::read_ssd(o.ssd);
+  check_system(spec);
   const ModalTable targets = read_modal_table(o.targets);
   int column = -1;
   for (std::size_t c = 0; c < targets.columns.size(); ++c) {

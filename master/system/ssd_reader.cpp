@@ -46,6 +46,10 @@ constexpr const char* kGround = "ground";
 // further from 1 than this (dimensionless) is a mistake, not rounding. Accepted vectors are
 // normalized exactly.
 constexpr double kUnitTolerance = 1e-4;
+// A Real parameter whose magnitude is above this, or nonzero below 1e-20, is refused as a typo
+// (a lost exponent sign, a value in the wrong unit): steel's Young's modulus is 2.1e11 Pa, and a
+// thin section's second moment of area about 1e-12 m^4 (docs/hardening.md, "Bad input").
+constexpr double kAbsurdMagnitude = 1e15, kTinyMagnitude = 1e-20;
 
 // A parsed XML file that knows the line of every element (pugixml gives byte offsets).
 class XmlFile {
@@ -422,6 +426,10 @@ class Reader {
         fs::path ssv = source.value();
         if (ssv.is_relative()) ssv = ssd_.path().parent_path() / ssv;
         std::error_code ec;
+        if (fs::exists(ssv, ec) && !fs::is_regular_file(ssv, ec))
+          ssd_.fail(b, "parameter file '" + ssv.string() +
+                           "' is not a regular file (a folder, FIFO or device; source=\"" +
+                           source.value() + "\")");
         if (!fs::is_regular_file(ssv, ec))
           ssd_.fail(b, "parameter file '" + ssv.string() + "' does not exist (source=\"" +
                            source.value() + "\", resolved relative to the .ssd)");
@@ -455,6 +463,7 @@ class Reader {
       raw.node = p;
       raw.name = required(file, p, "name");
       raw.value.name = raw.name;
+      raw.value.file = file.path();
       raw.value.line = file.line(p);
       if (auto [it, added] = seen.emplace(raw.name, raw.value.line); !added)
         file.fail(p, "duplicate parameter '" + raw.name + "' (first at line " +
@@ -470,6 +479,11 @@ class Reader {
       if (type == "Real") {
         raw.value.kind = ParameterValue::Kind::real;
         raw.value.real = real_attribute(file, value, "value");
+        if (const double m = std::abs(raw.value.real);
+            m > kAbsurdMagnitude || (m > 0.0 && m < kTinyMagnitude))
+          file.fail(value, "parameter '" + raw.name + "' = " + value.attribute("value").value() +
+                               " is absurd: SI values of a vehicle model lie between 1e-20 and "
+                               "1e15 in magnitude (or are 0)");
         raw.unit = value.attribute("unit").value();
       } else if (type == "Boolean") {
         raw.value.kind = ParameterValue::Kind::boolean;

@@ -18,7 +18,8 @@ struct ParameterValue {
   double real = 0.0;
   bool boolean = false;
   std::string string;
-  int line = 0;  // in the .ssd or .ssv that set it
+  std::filesystem::path file;  // the .ssd or .ssv that set it
+  int line = 0;                // in that file
 };
 
 struct ComponentSpec {

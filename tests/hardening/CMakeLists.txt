@@ -1,6 +1,7 @@
 # Hostile input and faults (docs/hardening.md): FMU archives that try to escape, libraries of
 # the wrong platform, the fuzzers' findings fed again, whole results or none under SIGKILL.
 add_executable(hardening_tests archive_test.cpp platform_test.cpp fuzz_regression_test.cpp
+  bad_input_test.cpp
   atomic_file_test.cpp kill_test.cpp)
 target_link_libraries(hardening_tests PRIVATE mowersim_fuzz_feed mowersim_import
   mowersim_analysis mowersim_plate_resource PkgConfig::LIBZIP
