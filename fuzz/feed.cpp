@@ -16,18 +16,35 @@
 
 #include "components/plate/matrix_market.hpp"
 #include "components/plate/resource.hpp"
-#include "master/cli/modes_command.hpp"
+#include "fuzz/target.hpp"
 #include "master/import/archive.hpp"
 #include "master/import/model_description.hpp"
 #include "master/import/temp_dir.hpp"
-#include "master/io/uff58.hpp"
 #include "master/system/ssd_reader.hpp"
 
 namespace mowersim::fuzz {
 
 namespace fs = std::filesystem;
 
+void write_file(const fs::path& p, std::string_view data) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out.write(data.data(), static_cast<std::streamsize>(data.size()));
+  if (!out) throw std::runtime_error("fuzz setup: cannot write " + p.string());
+}
+
+Outcome refused(const std::string& what, const fs::path& scratch) {
+  if (what.find(scratch.string()) == std::string::npos) {
+    throw std::logic_error("refusal does not name the file: " + what);
+  }
+  return Outcome::refused;
+}
+
 namespace {
+
+std::map<std::string, std::unique_ptr<Target> (*)()>& registry() {
+  static std::map<std::string, std::unique_ptr<Target> (*)()> targets;
+  return targets;
+}
 
 const fs::path kSource = MOWERSIM_SOURCE_DIR;
 
@@ -39,11 +56,6 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
-void write_file(const fs::path& p, std::string_view data) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out.write(data.data(), static_cast<std::streamsize>(data.size()));
-  if (!out) throw std::runtime_error("fuzz setup: cannot write " + p.string());
-}
 
 // A model description without what the SSD reader does not use: comments, the optional
 // `description` attributes and the ModelStructure's optional dependency lists. RigidBody's
@@ -86,23 +98,7 @@ void write_description_only_fmu(const fs::path& fmu, const fs::path& description
   }
 }
 
-// A refusal is clean if it names the file the user has to look at.
-Outcome refused(const std::string& what, const fs::path& scratch) {
-  if (what.find(scratch.string()) == std::string::npos) {
-    throw std::logic_error("refusal does not name the file: " + what);
-  }
-  return Outcome::refused;
-}
 
-// One target: its scratch folder (made once per process) and its reader.
-class Target {
- public:
-  virtual ~Target() = default;
-  virtual Outcome feed(std::string_view data) = 0;
-
- protected:
-  import::TempDir scratch_{"mowersim-fuzz"};
-};
 
 class ModelDescriptionTarget : public Target {
  public:
@@ -222,36 +218,6 @@ class ResourceTarget : public Target {
   }
 };
 
-// A UFF file of measured FRFs (dataset 58), parsed from memory with the scratch file's name:
-// read_uff58 is this plus reading the file.
-class Uff58Target : public Target {
- public:
-  Outcome feed(std::string_view data) override {
-    try {
-      (void)io::parse_uff58(std::string(data), (scratch_.path() / "input.uff").string());
-      return Outcome::accepted;
-    } catch (const io::UffError& e) {
-      return refused(e.what(), scratch_.path());
-    }
-  }
-};
-
-// A modal table (CSV, `mode,<column>_hz,...`), as `mowersim modes --reference` and `mowersim
-// calibrate` read it. Its reader refuses with std::runtime_error.
-class ModalTableTarget : public Target {
- public:
-  Outcome feed(std::string_view data) override {
-    const fs::path file = scratch_.path() / "table.csv";
-    write_file(file, data);
-    try {
-      (void)cli::read_modal_table(file);
-      return Outcome::accepted;
-    } catch (const std::runtime_error& e) {
-      return refused(e.what(), scratch_.path());
-    }
-  }
-};
-
 std::unique_ptr<Target> make(const std::string& name) {
   if (name == "model_description") return std::make_unique<ModelDescriptionTarget>();
   if (name == "ssd") return std::make_unique<SystemTarget>(false);
@@ -259,12 +225,16 @@ std::unique_ptr<Target> make(const std::string& name) {
   if (name == "archive") return std::make_unique<ArchiveTarget>();
   if (name == "matrix_market") return std::make_unique<MatrixMarketTarget>();
   if (name == "resource") return std::make_unique<ResourceTarget>();
-  if (name == "uff58") return std::make_unique<Uff58Target>();
-  if (name == "modal_table") return std::make_unique<ModalTableTarget>();
-  throw std::invalid_argument("unknown fuzz target '" + name + "'");
+  if (const auto it = registry().find(name); it != registry().end()) return it->second();
+  throw std::invalid_argument("unknown fuzz target '" + name +
+                              "', or its feed_<target>.cpp is not linked into this program");
 }
 
 }  // namespace
+
+Registration::Registration(const char* name, std::unique_ptr<Target> (*make)()) {
+  registry()[name] = make;
+}
 
 const std::vector<std::string>& target_names() {
   static const std::vector<std::string> names = {

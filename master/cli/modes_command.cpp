@@ -477,7 +477,13 @@ std::vector<ParameterGroup> parse_groups(const system::SystemSpec& spec, const s
       if (it != ps.end() && it->kind != system::ParameterValue::Kind::real) {
         throw std::runtime_error("--parameters " + item + ": '" + g.parameter + "' is not a Real parameter");
       }
-      if (std::isnan(g.first_guess)) g.first_guess = it->real;
+      if (std::isnan(g.first_guess)) {
+        g.first_guess = it->real;
+        if (!(g.first_guess > 0.0))  // name where the system sets it
+          throw std::runtime_error(it->file.string() + ":" + std::to_string(it->line) + ": --parameters " + item +
+                                   ": the starting value " + spec.components[c].name + "." + g.parameter + " = " +
+                                   fmt("%g", it->real) + " must be positive");
+      }
     }
     if (!(g.first_guess > 0.0)) throw std::runtime_error("--parameters " + item + ": the starting value must be positive");
     out.push_back(std::move(g));

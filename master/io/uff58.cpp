@@ -218,7 +218,9 @@ Uff58Record parse_record(Cursor& c) {
   }
   const std::size_t total = static_cast<std::size_t>(n) * per_point;
   std::vector<double> values;
-  values.reserve(total);
+  // Record 7's count is not trusted for memory: a 20-byte edit claiming 10^9 points reserved
+  // 16 GB (docs/hardening.md, finding 4). The values grow with the lines actually read.
+  values.reserve(std::min<std::size_t>(total, 1 << 16));
   while (values.size() < total) {
     const int ln = c.line();
     if (c.done() || is_delimiter(c.peek())) {

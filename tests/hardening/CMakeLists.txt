@@ -2,8 +2,9 @@
 # the wrong platform, the fuzzers' findings fed again, whole results or none under SIGKILL.
 add_executable(hardening_tests archive_test.cpp platform_test.cpp fuzz_regression_test.cpp
   bad_input_test.cpp
-  atomic_file_test.cpp kill_test.cpp)
-target_link_libraries(hardening_tests PRIVATE mowersim_fuzz_feed mowersim_import
+  atomic_file_test.cpp kill_test.cpp ${PROJECT_SOURCE_DIR}/fuzz/feed_uff58.cpp
+  ${PROJECT_SOURCE_DIR}/fuzz/feed_modal_table.cpp)
+target_link_libraries(hardening_tests PRIVATE mowersim_fuzz_feed mowersim_frf mowersim_cli mowersim_import
   mowersim_analysis mowersim_plate_resource PkgConfig::LIBZIP
   GTest::gtest GTest::gmock GTest::gtest_main)
 target_compile_definitions(hardening_tests PRIVATE MOWERSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -100,9 +100,10 @@ std::set<fs::path> files_below(const fs::path& dir) {
   std::set<fs::path> out;
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return out;
-  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator();
-       ++it) {
-    if (!it->is_directory(ec) || it->is_symlink(ec)) out.insert(fs::relative(it->path(), dir));
+  // Not following links, and without throwing on a link loop (a row makes one).
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (!fs::is_directory(it->symlink_status(ec))) out.insert(it->path().lexically_relative(dir));
   }
   return out;
 }
@@ -420,6 +421,7 @@ TEST(BadInput, NegativeAndZeroParameterValuesAreNamedWithTheirLineInTheSsv) {
     const char* to;
     const char* marker;
     const char* message;
+    bool calibrated = false;  // the parameter calibrate fits (it refuses it first: next test)
   };
   for (const Row& row : {Row{"<ssv:Real value=\"167\"", "<ssv:Real value=\"-167\"",
                              "name=\"body.mass\"", "parameter 'body\\.mass' = -167: [^\n]*mass must "
@@ -428,15 +430,26 @@ TEST(BadInput, NegativeAndZeroParameterValuesAreNamedWithTheirLineInTheSsv) {
                              "radial_stiffness\"><ssv:Real value=\"0\"",
                              "name=\"tire_fl.radial_stiffness\"",
                              "parameter 'tire_fl\\.radial_stiffness' = 0: [^\n]*radial_stiffness "
-                             "must be positive and finite, got 0 N/m"}}) {
+                             "must be positive and finite, got 0 N/m", true}}) {
     Case c;
     c.edit_ssv(row.from, row.to);
     for (const Command& command : commands()) {
-      if (command.name == "info") continue;
+      if (command.name == "info" || (command.name == "calibrate" && row.calibrated)) continue;
       c.expect_refused(command, "system.ssd", {}, 1,
                        at(c.ssv_path(), line_of(c.ssv_path(), row.marker)) + row.message);
     }
   }
+}
+
+// calibrate checks its own parameters' starting values first (the fit is in log scale), and
+// names where the system sets the value too.
+TEST(BadInput, ZeroStartingValueOfACalibratedParameterIsNamedWithItsLine) {
+  Case c;
+  c.edit_ssv("radial_stiffness\"><ssv:Real value=\"110000\"", "radial_stiffness\"><ssv:Real value=\"0\"");
+  c.expect_refused(commands()[3], "system.ssd", {}, 1,
+                   at(c.ssv_path(), line_of(c.ssv_path(), "name=\"tire_fl.radial_stiffness\"")) +
+                       "--parameters tire_f\\?\\.radial_stiffness: the starting value "
+                       "tire_fl\\.radial_stiffness = 0 must be positive");
 }
 
 // The same in the .ssd: a parameter set inline in a binding of the system.

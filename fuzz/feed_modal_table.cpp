@@ -1,0 +1,28 @@
+// The "modal_table" fuzz target: a modal table (CSV, `mode,<column>_hz,...`) as `mowersim modes
+// --reference` and `mowersim calibrate --targets` read it (cli::read_modal_table, called as it
+// is). Its reader refuses with std::runtime_error.
+#include "fuzz/target.hpp"
+#include "master/cli/modes_command.hpp"
+
+namespace mowersim::fuzz {
+namespace {
+
+class ModalTableTarget : public Target {
+ public:
+  Outcome feed(std::string_view data) override {
+    const std::filesystem::path file = scratch_.path() / "table.csv";
+    write_file(file, data);
+    try {
+      (void)cli::read_modal_table(file);
+      return Outcome::accepted;
+    } catch (const std::runtime_error& e) {
+      return refused(e.what(), scratch_.path());
+    }
+  }
+};
+
+const Registration registration("modal_table",
+                                [] { return std::unique_ptr<Target>(new ModalTableTarget); });
+
+}  // namespace
+}  // namespace mowersim::fuzz
