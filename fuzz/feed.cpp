@@ -2,6 +2,8 @@
 
 #include <zip.h>
 
+#include <pugixml.hpp>
+
 #include <Eigen/SparseCore>
 #include <cstdlib>
 #include <cstring>
@@ -14,6 +16,7 @@
 
 #include "components/plate/matrix_market.hpp"
 #include "components/plate/resource.hpp"
+#include "fuzz/target.hpp"
 #include "master/import/archive.hpp"
 #include "master/import/model_description.hpp"
 #include "master/import/temp_dir.hpp"
@@ -23,7 +26,25 @@ namespace mowersim::fuzz {
 
 namespace fs = std::filesystem;
 
+void write_file(const fs::path& p, std::string_view data) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out.write(data.data(), static_cast<std::streamsize>(data.size()));
+  if (!out) throw std::runtime_error("fuzz setup: cannot write " + p.string());
+}
+
+Outcome refused(const std::string& what, const fs::path& scratch) {
+  if (what.find(scratch.string()) == std::string::npos) {
+    throw std::logic_error("refusal does not name the file: " + what);
+  }
+  return Outcome::refused;
+}
+
 namespace {
+
+std::map<std::string, std::unique_ptr<Target> (*)()>& registry() {
+  static std::map<std::string, std::unique_ptr<Target> (*)()> targets;
+  return targets;
+}
 
 const fs::path kSource = MOWERSIM_SOURCE_DIR;
 
@@ -35,15 +56,37 @@ std::string read_file(const fs::path& p) {
   return s.str();
 }
 
-void write_file(const fs::path& p, std::string_view data) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out.write(data.data(), static_cast<std::streamsize>(data.size()));
-  if (!out) throw std::runtime_error("fuzz setup: cannot write " + p.string());
+
+// A model description without what the SSD reader does not use: comments, the optional
+// `description` attributes and the ModelStructure's optional dependency lists. RigidBody's
+// 82 kB become about 30 kB; parsing them was most of the time of every input of the ssd and
+// ssv targets that got as far as its components (docs/hardening.md, "Executions").
+std::string slim_description(const fs::path& file) {
+  pugi::xml_document doc;
+  if (!doc.load_file(file.c_str())) throw std::runtime_error("fuzz setup: cannot parse " + file.string());
+  std::vector<pugi::xml_node> stack{doc.document_element()};
+  while (!stack.empty()) {
+    pugi::xml_node n = stack.back();
+    stack.pop_back();
+    for (const char* a : {"description", "dependencies", "dependenciesKind"}) n.remove_attribute(a);
+    for (pugi::xml_node c = n.first_child(); c;) {
+      const pugi::xml_node next = c.next_sibling();
+      if (c.type() == pugi::node_comment) {
+        n.remove_child(c);
+      } else if (c.type() == pugi::node_element) {
+        stack.push_back(c);
+      }
+      c = next;
+    }
+  }
+  std::ostringstream out;
+  doc.save(out, "", pugi::format_raw);
+  return out.str();
 }
 
-// An FMU that holds only its modelDescription.xml: all that the SSD reader unpacks.
+// An FMU that holds only its (slimmed) modelDescription.xml: all that the SSD reader unpacks.
 void write_description_only_fmu(const fs::path& fmu, const fs::path& description) {
-  const std::string text = read_file(description);
+  const std::string text = slim_description(description);
   int err = 0;
   zip_t* z = zip_open(fmu.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &err);
   if (z == nullptr) throw std::runtime_error("fuzz setup: cannot create " + fmu.string());
@@ -55,23 +98,7 @@ void write_description_only_fmu(const fs::path& fmu, const fs::path& description
   }
 }
 
-// A refusal is clean if it names the file the user has to look at.
-Outcome refused(const std::string& what, const fs::path& scratch) {
-  if (what.find(scratch.string()) == std::string::npos) {
-    throw std::logic_error("refusal does not name the file: " + what);
-  }
-  return Outcome::refused;
-}
 
-// One target: its scratch folder (made once per process) and its reader.
-class Target {
- public:
-  virtual ~Target() = default;
-  virtual Outcome feed(std::string_view data) = 0;
-
- protected:
-  import::TempDir scratch_{"mowersim-fuzz"};
-};
 
 class ModelDescriptionTarget : public Target {
  public:
@@ -198,14 +225,21 @@ std::unique_ptr<Target> make(const std::string& name) {
   if (name == "archive") return std::make_unique<ArchiveTarget>();
   if (name == "matrix_market") return std::make_unique<MatrixMarketTarget>();
   if (name == "resource") return std::make_unique<ResourceTarget>();
-  throw std::invalid_argument("unknown fuzz target '" + name + "'");
+  if (const auto it = registry().find(name); it != registry().end()) return it->second();
+  throw std::invalid_argument("unknown fuzz target '" + name +
+                              "', or its feed_<target>.cpp is not linked into this program");
 }
 
 }  // namespace
 
+Registration::Registration(const char* name, std::unique_ptr<Target> (*make)()) {
+  registry()[name] = make;
+}
+
 const std::vector<std::string>& target_names() {
-  static const std::vector<std::string> names = {"model_description", "ssd",           "ssv",
-                                                 "archive",           "matrix_market", "resource"};
+  static const std::vector<std::string> names = {
+      "model_description", "ssd", "ssv", "archive", "matrix_market", "resource", "uff58",
+      "modal_table"};
   return names;
 }
 

@@ -37,6 +37,7 @@ Linearized linearize_system(const fs::path& ssd) {
   const auto t0 = std::chrono::steady_clock::now();
   Linearized l;
   l.spec = system::read_ssd(ssd);
+  check_system(l.spec);
   const auto owned = load_assembly(l.spec);
   check_joint_offsets(l.spec, *owned, false);
   const auto eq = coupling::solve_static_equilibrium(*owned, owned->start_states());

@@ -10,6 +10,7 @@
 #include "master/analysis/frf.hpp"
 #include "master/analysis/h1.hpp"
 #include "master/cli/checks.hpp"
+#include "master/cli/commands.hpp"
 #include "master/coupling/cosimulation.hpp"
 #include "master/coupling/fmu_subsystem.hpp"
 #include "master/coupling/named_output.hpp"
@@ -215,54 +216,51 @@ FrfResult sweep_frf(const FrfOptions& o, coupling::Assembly& a, const ShakerAt& 
 }  // namespace
 
 int run_frf(const FrfOptions& o) {
-  check_input_file(o.ssd, "system file");
-  check_output_folder(o.out);
+  // The options first (command-line errors, exit 2), then the files: nothing is created for a
+  // refused command line.
   const bool sweep = o.method == "sweep";
   if (!sweep && o.method != "analytic") {
-    throw std::runtime_error("--method " + o.method + ": give 'analytic' or 'sweep'");
+    throw UsageError("--method " + o.method + ": give 'analytic' or 'sweep'");
   }
   if (sweep && o.coupling != "strong" && o.coupling != "cosim") {
-    throw std::runtime_error("--coupling " + o.coupling + ": give 'strong' or 'cosim'");
+    throw UsageError("--coupling " + o.coupling + ": give 'strong' or 'cosim'");
   }
   if (sweep && o.reference != "force" && o.reference != "drive_force") {
-    throw std::runtime_error("--reference " + o.reference + ": give 'force' or 'drive_force'");
+    throw UsageError("--reference " + o.reference + ": give 'force' or 'drive_force'");
   }
   if (sweep && (!(o.step > 0.0) || !std::isfinite(o.step))) {
-    throw std::runtime_error("--step must be positive, got " + std::to_string(o.step) + " s");
+    throw UsageError("--step must be positive, got " + std::to_string(o.step) + " s");
   }
   if (sweep && (o.block_length < 8 || !(o.overlap >= 0.0 && o.overlap < 1.0))) {
     std::ostringstream s;
     s << "--block-length must be >= 8 and --overlap in [0, 1), got " << o.block_length << " and "
       << o.overlap;
-    throw std::runtime_error(s.str());
+    throw UsageError(s.str());
   }
   const analysis::FrfQuantity quantity = analysis::frf_quantity(o.quantity);
-  if (!(o.resolution_hz > 0.0) || !std::isfinite(o.resolution_hz)) {
-    throw std::runtime_error("--resolution must be positive, got " +
-                             std::to_string(o.resolution_hz) + " Hz");
-  }
+  check_positive_option("--resolution", o.resolution_hz, "Hz");
   if (!(o.fmin_hz > 0.0) || !(o.fmax_hz >= o.fmin_hz) || !std::isfinite(o.fmax_hz)) {
     std::ostringstream s;
     s << "--fmin and --fmax must satisfy 0 < fmin <= fmax, got " << o.fmin_hz << " and "
       << o.fmax_hz << " Hz";
-    throw std::runtime_error(s.str());
+    throw UsageError(s.str());
   }
   if (sweep && o.fmax_hz >= 0.5 / o.step) {
     std::ostringstream s;
     s << "--fmax " << o.fmax_hz << " Hz is not below the Nyquist frequency " << 0.5 / o.step
       << " Hz of --step " << o.step << " s";
-    throw std::runtime_error(s.str());
+    throw UsageError(s.str());
   }
-  const int count =
-      static_cast<int>(std::floor((o.fmax_hz - o.fmin_hz) / o.resolution_hz + 1e-9)) + 1;
-  if (count > 1000000) throw std::runtime_error("more than 1e6 lines: raise --resolution");
+  const double span = (o.fmax_hz - o.fmin_hz) / o.resolution_hz;
+  if (span >= 1e6) throw UsageError("more than 1e6 lines: raise --resolution");
+  const int count = static_cast<int>(std::floor(span + 1e-9)) + 1;
+  check_input_file(o.ssd, "system file");
+  check_output_folder(o.out);
 
   const system::SystemSpec spec = system::read_ssd(o.ssd);
-  std::vector<std::unique_ptr<coupling::Subsystem>> subsystems;
-  for (const auto& c : spec.components) {
-    subsystems.push_back(std::make_unique<coupling::FmuSubsystem>(c, spec.gravity));
-  }
-  coupling::Assembly a(std::move(subsystems), spec.joints, spec.probes);
+  check_system(spec);
+  const std::unique_ptr<coupling::Assembly> assembly = load_assembly(spec);
+  coupling::Assembly& a = *assembly;
   const std::vector<std::string>& probes = a.probe_names();
   auto probe_index = [&](const std::string& name, const char* option) {
     const int i = index_of(probes, name);
