@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="TimoshenkoBeamLumped"
-  guid="{06182b4a-299b-b2a8-373b-ded925917825}"
+  guid="{ee525b6b-097a-1591-f1a7-dd9b12a43fcc}"
   description="Longeron: straight thin-walled rectangular steel tube of 3D Timoshenko beam elements"
   generationTool="mowersim"
   variableNamingConvention="structured"
@@ -8933,11 +8933,15 @@
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 2226 -->
-    <ScalarVariable name="lumped_mass" valueReference="2225" description="Lumped mass with rotary inertia (this FMU declares its sparse Jacobian pattern, so it must stay true; TimoshenkoBeam has the consistent mass)" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="shear_modulus" valueReference="2225" description="Shear modulus G of the torsion and shear terms when it is given apart from E (an effective E for bending); 0: G = E / (2 (1 + nu))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" start="0"/>
     </ScalarVariable>
     <!-- index 2227 -->
-    <ScalarVariable name="damping_cutoff" valueReference="2226" description="Numerical damping C = 2/w_c^3 K M^-1 K, w_c = 2 pi damping_cutoff: modal damping ratio (f/damping_cutoff)^3, over-damps the modes above it (0: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="lumped_mass" valueReference="2226" description="Lumped mass with rotary inertia (this FMU declares its sparse Jacobian pattern, so it must stay true; TimoshenkoBeam has the consistent mass)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 2228 -->
+    <ScalarVariable name="damping_cutoff" valueReference="2227" description="Numerical damping C = 2/w_c^3 K M^-1 K, w_c = 2 pi damping_cutoff: modal damping ratio (f/damping_cutoff)^3, over-damps the modes above it (0: none)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" start="0" min="0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -10123,1329 +10127,1329 @@
       <Unknown index="1196" dependencies="585 587 589 591 593 595 597 599 601 603 605 607 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2208 2209 2210 2211 2212 2213"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 609 2226 2227"/>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 611 2226 2227"/>
-      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 613 2226 2227"/>
-      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 615 2226 2227"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 617 2226 2227"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 619 2226 2227"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 621 2226 2227"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 623 2226 2227"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 625 2226 2227"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 627 2226 2227"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 629 2226 2227"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 631 2226 2227"/>
-      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 633 2226 2227"/>
-      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 635 2226 2227"/>
-      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 637 2226 2227"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 639 2226 2227"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 641 2226 2227"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 643 2226 2227"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 645 2226 2227"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 647 2226 2227"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 649 2226 2227"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 651 2226 2227"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 653 2226 2227"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 655 2226 2227"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 657 2226 2227"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 659 2226 2227"/>
-      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 661 2226 2227"/>
-      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 663 2226 2227"/>
-      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 665 2226 2227"/>
-      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 667 2226 2227"/>
-      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 669 2226 2227"/>
-      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 671 2226 2227"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 673 2226 2227"/>
-      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 675 2226 2227"/>
-      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 677 2226 2227"/>
-      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 679 2226 2227"/>
-      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 681 2226 2227"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 683 2226 2227"/>
-      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 685 2226 2227"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 687 2226 2227"/>
-      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 689 2226 2227"/>
-      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 691 2226 2227"/>
-      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 693 2226 2227"/>
-      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 695 2226 2227"/>
-      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 697 2226 2227"/>
-      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 699 2226 2227"/>
-      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 701 2226 2227"/>
-      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 703 2226 2227"/>
-      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 705 2226 2227"/>
-      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 707 2226 2227"/>
-      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 709 2226 2227"/>
-      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 711 2226 2227"/>
-      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 713 2226 2227"/>
-      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 715 2226 2227"/>
-      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 717 2226 2227"/>
-      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 719 2226 2227"/>
-      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 721 2226 2227"/>
-      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 723 2226 2227"/>
-      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 725 2226 2227"/>
-      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 727 2226 2227"/>
-      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 729 2226 2227"/>
-      <Unknown index="144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 731 2226 2227"/>
-      <Unknown index="146" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 733 2226 2227"/>
-      <Unknown index="148" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 735 2226 2227"/>
-      <Unknown index="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 737 2226 2227"/>
-      <Unknown index="152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 739 2226 2227"/>
-      <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 741 2226 2227"/>
-      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 743 2226 2227"/>
-      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 745 2226 2227"/>
-      <Unknown index="160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 747 2226 2227"/>
-      <Unknown index="162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 749 2226 2227"/>
-      <Unknown index="164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 751 2226 2227"/>
-      <Unknown index="166" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 753 2226 2227"/>
-      <Unknown index="168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 755 2226 2227"/>
-      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 757 2226 2227"/>
-      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 759 2226 2227"/>
-      <Unknown index="174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 761 2226 2227"/>
-      <Unknown index="176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 763 2226 2227"/>
-      <Unknown index="178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 765 2226 2227"/>
-      <Unknown index="180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 767 2226 2227"/>
-      <Unknown index="182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 769 2226 2227"/>
-      <Unknown index="184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 771 2226 2227"/>
-      <Unknown index="186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 773 2226 2227"/>
-      <Unknown index="188" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 775 2226 2227"/>
-      <Unknown index="190" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 777 2226 2227"/>
-      <Unknown index="192" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 779 2226 2227"/>
-      <Unknown index="194" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 781 2226 2227"/>
-      <Unknown index="196" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 783 2226 2227"/>
-      <Unknown index="198" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 785 2226 2227"/>
-      <Unknown index="200" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 787 2226 2227"/>
-      <Unknown index="202" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 789 2226 2227"/>
-      <Unknown index="204" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 791 2226 2227"/>
-      <Unknown index="206" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 793 2226 2227"/>
-      <Unknown index="208" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 795 2226 2227"/>
-      <Unknown index="210" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 797 2226 2227"/>
-      <Unknown index="212" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 799 2226 2227"/>
-      <Unknown index="214" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 801 2226 2227"/>
-      <Unknown index="216" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 803 2226 2227"/>
-      <Unknown index="218" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 805 2226 2227"/>
-      <Unknown index="220" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 807 2226 2227"/>
-      <Unknown index="222" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 809 2226 2227"/>
-      <Unknown index="224" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 811 2226 2227"/>
-      <Unknown index="226" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 813 2226 2227"/>
-      <Unknown index="228" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 815 2226 2227"/>
-      <Unknown index="230" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 817 2226 2227"/>
-      <Unknown index="232" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 819 2226 2227"/>
-      <Unknown index="234" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 821 2226 2227"/>
-      <Unknown index="236" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 823 2226 2227"/>
-      <Unknown index="238" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 825 2226 2227"/>
-      <Unknown index="240" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 827 2226 2227"/>
-      <Unknown index="242" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 829 2226 2227"/>
-      <Unknown index="244" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 831 2226 2227"/>
-      <Unknown index="246" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 833 2226 2227"/>
-      <Unknown index="248" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 835 2226 2227"/>
-      <Unknown index="250" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 837 2226 2227"/>
-      <Unknown index="252" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 839 2226 2227"/>
-      <Unknown index="254" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 841 2226 2227"/>
-      <Unknown index="256" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 843 2226 2227"/>
-      <Unknown index="258" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 845 2226 2227"/>
-      <Unknown index="260" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 847 2226 2227"/>
-      <Unknown index="262" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 849 2226 2227"/>
-      <Unknown index="264" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 851 2226 2227"/>
-      <Unknown index="266" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 853 2226 2227"/>
-      <Unknown index="268" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 855 2226 2227"/>
-      <Unknown index="270" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 857 2226 2227"/>
-      <Unknown index="272" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 859 2226 2227"/>
-      <Unknown index="274" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 861 2226 2227"/>
-      <Unknown index="276" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 863 2226 2227"/>
-      <Unknown index="278" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 865 2226 2227"/>
-      <Unknown index="280" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 867 2226 2227"/>
-      <Unknown index="282" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 869 2226 2227"/>
-      <Unknown index="284" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 871 2226 2227"/>
-      <Unknown index="286" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 873 2226 2227"/>
-      <Unknown index="288" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 875 2226 2227"/>
-      <Unknown index="290" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 877 2226 2227"/>
-      <Unknown index="292" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 879 2226 2227"/>
-      <Unknown index="294" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 881 2226 2227"/>
-      <Unknown index="296" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 883 2226 2227"/>
-      <Unknown index="298" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 885 2226 2227"/>
-      <Unknown index="300" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 887 2226 2227"/>
-      <Unknown index="302" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 889 2226 2227"/>
-      <Unknown index="304" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 891 2226 2227"/>
-      <Unknown index="306" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 893 2226 2227"/>
-      <Unknown index="308" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 895 2226 2227"/>
-      <Unknown index="310" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 897 2226 2227"/>
-      <Unknown index="312" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 899 2226 2227"/>
-      <Unknown index="314" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 901 2226 2227"/>
-      <Unknown index="316" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 903 2226 2227"/>
-      <Unknown index="318" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 905 2226 2227"/>
-      <Unknown index="320" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 907 2226 2227"/>
-      <Unknown index="322" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 909 2226 2227"/>
-      <Unknown index="324" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 911 2226 2227"/>
-      <Unknown index="326" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 913 2226 2227"/>
-      <Unknown index="328" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 915 2226 2227"/>
-      <Unknown index="330" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 917 2226 2227"/>
-      <Unknown index="332" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 919 2226 2227"/>
-      <Unknown index="334" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 921 2226 2227"/>
-      <Unknown index="336" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 923 2226 2227"/>
-      <Unknown index="338" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 925 2226 2227"/>
-      <Unknown index="340" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 927 2226 2227"/>
-      <Unknown index="342" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 929 2226 2227"/>
-      <Unknown index="344" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 931 2226 2227"/>
-      <Unknown index="346" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 933 2226 2227"/>
-      <Unknown index="348" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 935 2226 2227"/>
-      <Unknown index="350" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 937 2226 2227"/>
-      <Unknown index="352" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 939 2226 2227"/>
-      <Unknown index="354" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 941 2226 2227"/>
-      <Unknown index="356" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 943 2226 2227"/>
-      <Unknown index="358" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 945 2226 2227"/>
-      <Unknown index="360" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 947 2226 2227"/>
-      <Unknown index="362" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 949 2226 2227"/>
-      <Unknown index="364" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 951 2226 2227"/>
-      <Unknown index="366" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 953 2226 2227"/>
-      <Unknown index="368" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 955 2226 2227"/>
-      <Unknown index="370" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 957 2226 2227"/>
-      <Unknown index="372" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 959 2226 2227"/>
-      <Unknown index="374" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 961 2226 2227"/>
-      <Unknown index="376" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 963 2226 2227"/>
-      <Unknown index="378" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 965 2226 2227"/>
-      <Unknown index="380" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 967 2226 2227"/>
-      <Unknown index="382" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 969 2226 2227"/>
-      <Unknown index="384" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 971 2226 2227"/>
-      <Unknown index="386" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 973 2226 2227"/>
-      <Unknown index="388" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 975 2226 2227"/>
-      <Unknown index="390" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 977 2226 2227"/>
-      <Unknown index="392" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 979 2226 2227"/>
-      <Unknown index="394" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 981 2226 2227"/>
-      <Unknown index="396" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 983 2226 2227"/>
-      <Unknown index="398" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 985 2226 2227"/>
-      <Unknown index="400" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 987 2226 2227"/>
-      <Unknown index="402" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 989 2226 2227"/>
-      <Unknown index="404" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 991 2226 2227"/>
-      <Unknown index="406" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 993 2226 2227"/>
-      <Unknown index="408" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 995 2226 2227"/>
-      <Unknown index="410" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 997 2226 2227"/>
-      <Unknown index="412" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 999 2226 2227"/>
-      <Unknown index="414" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1001 2226 2227"/>
-      <Unknown index="416" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1003 2226 2227"/>
-      <Unknown index="418" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1005 2226 2227"/>
-      <Unknown index="420" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1007 2226 2227"/>
-      <Unknown index="422" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1009 2226 2227"/>
-      <Unknown index="424" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1011 2226 2227"/>
-      <Unknown index="426" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1013 2226 2227"/>
-      <Unknown index="428" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1015 2226 2227"/>
-      <Unknown index="430" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1017 2226 2227"/>
-      <Unknown index="432" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1019 2226 2227"/>
-      <Unknown index="434" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1021 2226 2227"/>
-      <Unknown index="436" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1023 2226 2227"/>
-      <Unknown index="438" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1025 2226 2227"/>
-      <Unknown index="440" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1027 2226 2227"/>
-      <Unknown index="442" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1029 2226 2227"/>
-      <Unknown index="444" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1031 2226 2227"/>
-      <Unknown index="446" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1033 2226 2227"/>
-      <Unknown index="448" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1035 2226 2227"/>
-      <Unknown index="450" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1037 2226 2227"/>
-      <Unknown index="452" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1039 2226 2227"/>
-      <Unknown index="454" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1041 2226 2227"/>
-      <Unknown index="456" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1043 2226 2227"/>
-      <Unknown index="458" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1045 2226 2227"/>
-      <Unknown index="460" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1047 2226 2227"/>
-      <Unknown index="462" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1049 2226 2227"/>
-      <Unknown index="464" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1051 2226 2227"/>
-      <Unknown index="466" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1053 2226 2227"/>
-      <Unknown index="468" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1055 2226 2227"/>
-      <Unknown index="470" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1057 2226 2227"/>
-      <Unknown index="472" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1059 2226 2227"/>
-      <Unknown index="474" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1061 2226 2227"/>
-      <Unknown index="476" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1063 2226 2227"/>
-      <Unknown index="478" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1065 2226 2227"/>
-      <Unknown index="480" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1067 2226 2227"/>
-      <Unknown index="482" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1069 2226 2227"/>
-      <Unknown index="484" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1071 2226 2227"/>
-      <Unknown index="486" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1073 2226 2227"/>
-      <Unknown index="488" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1075 2226 2227"/>
-      <Unknown index="490" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1077 2226 2227"/>
-      <Unknown index="492" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1079 2226 2227"/>
-      <Unknown index="494" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1081 2226 2227"/>
-      <Unknown index="496" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1083 2226 2227"/>
-      <Unknown index="498" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1085 2226 2227"/>
-      <Unknown index="500" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1087 2226 2227"/>
-      <Unknown index="502" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1089 2226 2227"/>
-      <Unknown index="504" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1091 2226 2227"/>
-      <Unknown index="506" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1093 2226 2227"/>
-      <Unknown index="508" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1095 2226 2227"/>
-      <Unknown index="510" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1097 2226 2227"/>
-      <Unknown index="512" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1099 2226 2227"/>
-      <Unknown index="514" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1101 2226 2227"/>
-      <Unknown index="516" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1103 2226 2227"/>
-      <Unknown index="518" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1105 2226 2227"/>
-      <Unknown index="520" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1107 2226 2227"/>
-      <Unknown index="522" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1109 2226 2227"/>
-      <Unknown index="524" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1111 2226 2227"/>
-      <Unknown index="526" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1113 2226 2227"/>
-      <Unknown index="528" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1115 2226 2227"/>
-      <Unknown index="530" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1117 2226 2227"/>
-      <Unknown index="532" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1119 2226 2227"/>
-      <Unknown index="534" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1121 2226 2227"/>
-      <Unknown index="536" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1123 2226 2227"/>
-      <Unknown index="538" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1125 2226 2227"/>
-      <Unknown index="540" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1127 2226 2227"/>
-      <Unknown index="542" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1129 2226 2227"/>
-      <Unknown index="544" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1131 2226 2227"/>
-      <Unknown index="546" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1133 2226 2227"/>
-      <Unknown index="548" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1135 2226 2227"/>
-      <Unknown index="550" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1137 2226 2227"/>
-      <Unknown index="552" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1139 2226 2227"/>
-      <Unknown index="554" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1141 2226 2227"/>
-      <Unknown index="556" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1143 2226 2227"/>
-      <Unknown index="558" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1145 2226 2227"/>
-      <Unknown index="560" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1147 2226 2227"/>
-      <Unknown index="562" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1149 2226 2227"/>
-      <Unknown index="564" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1151 2226 2227"/>
-      <Unknown index="566" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1153 2226 2227"/>
-      <Unknown index="568" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1155 2226 2227"/>
-      <Unknown index="570" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1157 2226 2227"/>
-      <Unknown index="572" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1159 2226 2227"/>
-      <Unknown index="574" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1161 2226 2227"/>
-      <Unknown index="576" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1163 2226 2227"/>
-      <Unknown index="578" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1165 2226 2227"/>
-      <Unknown index="580" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1167 2226 2227"/>
-      <Unknown index="582" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1169 2226 2227"/>
-      <Unknown index="584" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1171 2226 2227"/>
-      <Unknown index="586" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1173 2226 2227"/>
-      <Unknown index="588" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1175 2226 2227"/>
-      <Unknown index="590" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1177 2226 2227"/>
-      <Unknown index="592" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1179 2226 2227"/>
-      <Unknown index="594" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1181 2226 2227"/>
-      <Unknown index="596" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1183 2226 2227"/>
-      <Unknown index="598" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1185 2226 2227"/>
-      <Unknown index="600" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1187 2226 2227"/>
-      <Unknown index="602" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1189 2226 2227"/>
-      <Unknown index="604" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1191 2226 2227"/>
-      <Unknown index="606" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1193 2226 2227"/>
-      <Unknown index="608" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1195 2226 2227"/>
-      <Unknown index="610" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 1200 1201 1202 1203 1204 1205 2226 2227"/>
-      <Unknown index="612" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 1200 1201 1202 1203 1204 1205 2226 2227"/>
-      <Unknown index="614" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 1200 1201 1202 1203 1204 1205 2226 2227"/>
-      <Unknown index="616" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 1200 1201 1202 1203 1204 1205 2226 2227"/>
-      <Unknown index="618" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 1200 1201 1202 1203 1204 1205 2226 2227"/>
-      <Unknown index="620" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 1200 1201 1202 1203 1204 1205 2226 2227"/>
-      <Unknown index="622" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 45 47 49 51 53 55 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 1221 1222 1223 1224 1225 1226 2226 2227"/>
-      <Unknown index="624" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 45 47 49 51 53 55 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 1221 1222 1223 1224 1225 1226 2226 2227"/>
-      <Unknown index="626" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 45 47 49 51 53 55 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 1221 1222 1223 1224 1225 1226 2226 2227"/>
-      <Unknown index="628" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 45 47 49 51 53 55 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 1221 1222 1223 1224 1225 1226 2226 2227"/>
-      <Unknown index="630" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 45 47 49 51 53 55 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 1221 1222 1223 1224 1225 1226 2226 2227"/>
-      <Unknown index="632" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 45 47 49 51 53 55 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 1221 1222 1223 1224 1225 1226 2226 2227"/>
-      <Unknown index="634" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 33 35 37 39 41 43 45 47 49 51 53 55 57 59 61 63 65 67 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 1242 1243 1244 1245 1246 1247 2226 2227"/>
-      <Unknown index="636" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 33 35 37 39 41 43 45 47 49 51 53 55 57 59 61 63 65 67 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 1242 1243 1244 1245 1246 1247 2226 2227"/>
-      <Unknown index="638" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 33 35 37 39 41 43 45 47 49 51 53 55 57 59 61 63 65 67 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 1242 1243 1244 1245 1246 1247 2226 2227"/>
-      <Unknown index="640" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 33 35 37 39 41 43 45 47 49 51 53 55 57 59 61 63 65 67 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 1242 1243 1244 1245 1246 1247 2226 2227"/>
-      <Unknown index="642" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 33 35 37 39 41 43 45 47 49 51 53 55 57 59 61 63 65 67 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 1242 1243 1244 1245 1246 1247 2226 2227"/>
-      <Unknown index="644" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 33 35 37 39 41 43 45 47 49 51 53 55 57 59 61 63 65 67 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 1242 1243 1244 1245 1246 1247 2226 2227"/>
-      <Unknown index="646" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 45 47 49 51 53 55 57 59 61 63 65 67 69 71 73 75 77 79 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 1263 1264 1265 1266 1267 1268 2226 2227"/>
-      <Unknown index="648" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 45 47 49 51 53 55 57 59 61 63 65 67 69 71 73 75 77 79 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 1263 1264 1265 1266 1267 1268 2226 2227"/>
-      <Unknown index="650" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 45 47 49 51 53 55 57 59 61 63 65 67 69 71 73 75 77 79 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 1263 1264 1265 1266 1267 1268 2226 2227"/>
-      <Unknown index="652" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 45 47 49 51 53 55 57 59 61 63 65 67 69 71 73 75 77 79 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 1263 1264 1265 1266 1267 1268 2226 2227"/>
-      <Unknown index="654" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 45 47 49 51 53 55 57 59 61 63 65 67 69 71 73 75 77 79 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 1263 1264 1265 1266 1267 1268 2226 2227"/>
-      <Unknown index="656" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 45 47 49 51 53 55 57 59 61 63 65 67 69 71 73 75 77 79 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 1263 1264 1265 1266 1267 1268 2226 2227"/>
-      <Unknown index="658" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 57 59 61 63 65 67 69 71 73 75 77 79 81 83 85 87 89 91 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 1284 1285 1286 1287 1288 1289 2226 2227"/>
-      <Unknown index="660" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 57 59 61 63 65 67 69 71 73 75 77 79 81 83 85 87 89 91 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 1284 1285 1286 1287 1288 1289 2226 2227"/>
-      <Unknown index="662" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 57 59 61 63 65 67 69 71 73 75 77 79 81 83 85 87 89 91 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 1284 1285 1286 1287 1288 1289 2226 2227"/>
-      <Unknown index="664" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 57 59 61 63 65 67 69 71 73 75 77 79 81 83 85 87 89 91 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 1284 1285 1286 1287 1288 1289 2226 2227"/>
-      <Unknown index="666" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 57 59 61 63 65 67 69 71 73 75 77 79 81 83 85 87 89 91 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 1284 1285 1286 1287 1288 1289 2226 2227"/>
-      <Unknown index="668" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 57 59 61 63 65 67 69 71 73 75 77 79 81 83 85 87 89 91 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 1284 1285 1286 1287 1288 1289 2226 2227"/>
-      <Unknown index="670" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 69 71 73 75 77 79 81 83 85 87 89 91 93 95 97 99 101 103 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 1305 1306 1307 1308 1309 1310 2226 2227"/>
-      <Unknown index="672" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 69 71 73 75 77 79 81 83 85 87 89 91 93 95 97 99 101 103 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 1305 1306 1307 1308 1309 1310 2226 2227"/>
-      <Unknown index="674" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 69 71 73 75 77 79 81 83 85 87 89 91 93 95 97 99 101 103 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 1305 1306 1307 1308 1309 1310 2226 2227"/>
-      <Unknown index="676" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 69 71 73 75 77 79 81 83 85 87 89 91 93 95 97 99 101 103 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 1305 1306 1307 1308 1309 1310 2226 2227"/>
-      <Unknown index="678" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 69 71 73 75 77 79 81 83 85 87 89 91 93 95 97 99 101 103 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 1305 1306 1307 1308 1309 1310 2226 2227"/>
-      <Unknown index="680" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 69 71 73 75 77 79 81 83 85 87 89 91 93 95 97 99 101 103 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 1305 1306 1307 1308 1309 1310 2226 2227"/>
-      <Unknown index="682" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 81 83 85 87 89 91 93 95 97 99 101 103 105 107 109 111 113 115 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 1326 1327 1328 1329 1330 1331 2226 2227"/>
-      <Unknown index="684" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 81 83 85 87 89 91 93 95 97 99 101 103 105 107 109 111 113 115 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 1326 1327 1328 1329 1330 1331 2226 2227"/>
-      <Unknown index="686" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 81 83 85 87 89 91 93 95 97 99 101 103 105 107 109 111 113 115 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 1326 1327 1328 1329 1330 1331 2226 2227"/>
-      <Unknown index="688" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 81 83 85 87 89 91 93 95 97 99 101 103 105 107 109 111 113 115 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 1326 1327 1328 1329 1330 1331 2226 2227"/>
-      <Unknown index="690" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 81 83 85 87 89 91 93 95 97 99 101 103 105 107 109 111 113 115 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 1326 1327 1328 1329 1330 1331 2226 2227"/>
-      <Unknown index="692" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 81 83 85 87 89 91 93 95 97 99 101 103 105 107 109 111 113 115 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 1326 1327 1328 1329 1330 1331 2226 2227"/>
-      <Unknown index="694" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 93 95 97 99 101 103 105 107 109 111 113 115 117 119 121 123 125 127 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 1347 1348 1349 1350 1351 1352 2226 2227"/>
-      <Unknown index="696" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 93 95 97 99 101 103 105 107 109 111 113 115 117 119 121 123 125 127 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 1347 1348 1349 1350 1351 1352 2226 2227"/>
-      <Unknown index="698" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 93 95 97 99 101 103 105 107 109 111 113 115 117 119 121 123 125 127 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 1347 1348 1349 1350 1351 1352 2226 2227"/>
-      <Unknown index="700" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 93 95 97 99 101 103 105 107 109 111 113 115 117 119 121 123 125 127 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 1347 1348 1349 1350 1351 1352 2226 2227"/>
-      <Unknown index="702" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 93 95 97 99 101 103 105 107 109 111 113 115 117 119 121 123 125 127 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 1347 1348 1349 1350 1351 1352 2226 2227"/>
-      <Unknown index="704" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 93 95 97 99 101 103 105 107 109 111 113 115 117 119 121 123 125 127 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 1347 1348 1349 1350 1351 1352 2226 2227"/>
-      <Unknown index="706" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 105 107 109 111 113 115 117 119 121 123 125 127 129 131 133 135 137 139 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 1368 1369 1370 1371 1372 1373 2226 2227"/>
-      <Unknown index="708" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 105 107 109 111 113 115 117 119 121 123 125 127 129 131 133 135 137 139 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 1368 1369 1370 1371 1372 1373 2226 2227"/>
-      <Unknown index="710" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 105 107 109 111 113 115 117 119 121 123 125 127 129 131 133 135 137 139 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 1368 1369 1370 1371 1372 1373 2226 2227"/>
-      <Unknown index="712" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 105 107 109 111 113 115 117 119 121 123 125 127 129 131 133 135 137 139 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 1368 1369 1370 1371 1372 1373 2226 2227"/>
-      <Unknown index="714" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 105 107 109 111 113 115 117 119 121 123 125 127 129 131 133 135 137 139 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 1368 1369 1370 1371 1372 1373 2226 2227"/>
-      <Unknown index="716" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 105 107 109 111 113 115 117 119 121 123 125 127 129 131 133 135 137 139 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 1368 1369 1370 1371 1372 1373 2226 2227"/>
-      <Unknown index="718" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 117 119 121 123 125 127 129 131 133 135 137 139 141 143 145 147 149 151 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 1389 1390 1391 1392 1393 1394 2226 2227"/>
-      <Unknown index="720" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 117 119 121 123 125 127 129 131 133 135 137 139 141 143 145 147 149 151 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 1389 1390 1391 1392 1393 1394 2226 2227"/>
-      <Unknown index="722" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 117 119 121 123 125 127 129 131 133 135 137 139 141 143 145 147 149 151 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 1389 1390 1391 1392 1393 1394 2226 2227"/>
-      <Unknown index="724" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 117 119 121 123 125 127 129 131 133 135 137 139 141 143 145 147 149 151 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 1389 1390 1391 1392 1393 1394 2226 2227"/>
-      <Unknown index="726" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 117 119 121 123 125 127 129 131 133 135 137 139 141 143 145 147 149 151 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 1389 1390 1391 1392 1393 1394 2226 2227"/>
-      <Unknown index="728" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 117 119 121 123 125 127 129 131 133 135 137 139 141 143 145 147 149 151 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 1389 1390 1391 1392 1393 1394 2226 2227"/>
-      <Unknown index="730" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 129 131 133 135 137 139 141 143 145 147 149 151 153 155 157 159 161 163 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 1410 1411 1412 1413 1414 1415 2226 2227"/>
-      <Unknown index="732" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 129 131 133 135 137 139 141 143 145 147 149 151 153 155 157 159 161 163 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 1410 1411 1412 1413 1414 1415 2226 2227"/>
-      <Unknown index="734" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 129 131 133 135 137 139 141 143 145 147 149 151 153 155 157 159 161 163 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 1410 1411 1412 1413 1414 1415 2226 2227"/>
-      <Unknown index="736" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 129 131 133 135 137 139 141 143 145 147 149 151 153 155 157 159 161 163 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 1410 1411 1412 1413 1414 1415 2226 2227"/>
-      <Unknown index="738" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 129 131 133 135 137 139 141 143 145 147 149 151 153 155 157 159 161 163 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 1410 1411 1412 1413 1414 1415 2226 2227"/>
-      <Unknown index="740" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 129 131 133 135 137 139 141 143 145 147 149 151 153 155 157 159 161 163 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 1410 1411 1412 1413 1414 1415 2226 2227"/>
-      <Unknown index="742" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 141 143 145 147 149 151 153 155 157 159 161 163 165 167 169 171 173 175 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 1431 1432 1433 1434 1435 1436 2226 2227"/>
-      <Unknown index="744" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 141 143 145 147 149 151 153 155 157 159 161 163 165 167 169 171 173 175 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 1431 1432 1433 1434 1435 1436 2226 2227"/>
-      <Unknown index="746" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 141 143 145 147 149 151 153 155 157 159 161 163 165 167 169 171 173 175 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 1431 1432 1433 1434 1435 1436 2226 2227"/>
-      <Unknown index="748" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 141 143 145 147 149 151 153 155 157 159 161 163 165 167 169 171 173 175 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 1431 1432 1433 1434 1435 1436 2226 2227"/>
-      <Unknown index="750" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 141 143 145 147 149 151 153 155 157 159 161 163 165 167 169 171 173 175 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 1431 1432 1433 1434 1435 1436 2226 2227"/>
-      <Unknown index="752" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 141 143 145 147 149 151 153 155 157 159 161 163 165 167 169 171 173 175 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 1431 1432 1433 1434 1435 1436 2226 2227"/>
-      <Unknown index="754" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 153 155 157 159 161 163 165 167 169 171 173 175 177 179 181 183 185 187 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 1452 1453 1454 1455 1456 1457 2226 2227"/>
-      <Unknown index="756" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 153 155 157 159 161 163 165 167 169 171 173 175 177 179 181 183 185 187 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 1452 1453 1454 1455 1456 1457 2226 2227"/>
-      <Unknown index="758" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 153 155 157 159 161 163 165 167 169 171 173 175 177 179 181 183 185 187 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 1452 1453 1454 1455 1456 1457 2226 2227"/>
-      <Unknown index="760" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 153 155 157 159 161 163 165 167 169 171 173 175 177 179 181 183 185 187 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 1452 1453 1454 1455 1456 1457 2226 2227"/>
-      <Unknown index="762" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 153 155 157 159 161 163 165 167 169 171 173 175 177 179 181 183 185 187 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 1452 1453 1454 1455 1456 1457 2226 2227"/>
-      <Unknown index="764" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 153 155 157 159 161 163 165 167 169 171 173 175 177 179 181 183 185 187 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 1452 1453 1454 1455 1456 1457 2226 2227"/>
-      <Unknown index="766" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 165 167 169 171 173 175 177 179 181 183 185 187 189 191 193 195 197 199 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 1473 1474 1475 1476 1477 1478 2226 2227"/>
-      <Unknown index="768" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 165 167 169 171 173 175 177 179 181 183 185 187 189 191 193 195 197 199 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 1473 1474 1475 1476 1477 1478 2226 2227"/>
-      <Unknown index="770" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 165 167 169 171 173 175 177 179 181 183 185 187 189 191 193 195 197 199 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 1473 1474 1475 1476 1477 1478 2226 2227"/>
-      <Unknown index="772" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 165 167 169 171 173 175 177 179 181 183 185 187 189 191 193 195 197 199 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 1473 1474 1475 1476 1477 1478 2226 2227"/>
-      <Unknown index="774" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 165 167 169 171 173 175 177 179 181 183 185 187 189 191 193 195 197 199 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 1473 1474 1475 1476 1477 1478 2226 2227"/>
-      <Unknown index="776" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 165 167 169 171 173 175 177 179 181 183 185 187 189 191 193 195 197 199 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 1473 1474 1475 1476 1477 1478 2226 2227"/>
-      <Unknown index="778" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 177 179 181 183 185 187 189 191 193 195 197 199 201 203 205 207 209 211 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 1494 1495 1496 1497 1498 1499 2226 2227"/>
-      <Unknown index="780" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 177 179 181 183 185 187 189 191 193 195 197 199 201 203 205 207 209 211 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 1494 1495 1496 1497 1498 1499 2226 2227"/>
-      <Unknown index="782" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 177 179 181 183 185 187 189 191 193 195 197 199 201 203 205 207 209 211 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 1494 1495 1496 1497 1498 1499 2226 2227"/>
-      <Unknown index="784" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 177 179 181 183 185 187 189 191 193 195 197 199 201 203 205 207 209 211 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 1494 1495 1496 1497 1498 1499 2226 2227"/>
-      <Unknown index="786" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 177 179 181 183 185 187 189 191 193 195 197 199 201 203 205 207 209 211 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 1494 1495 1496 1497 1498 1499 2226 2227"/>
-      <Unknown index="788" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 177 179 181 183 185 187 189 191 193 195 197 199 201 203 205 207 209 211 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 1494 1495 1496 1497 1498 1499 2226 2227"/>
-      <Unknown index="790" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 189 191 193 195 197 199 201 203 205 207 209 211 213 215 217 219 221 223 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 1515 1516 1517 1518 1519 1520 2226 2227"/>
-      <Unknown index="792" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 189 191 193 195 197 199 201 203 205 207 209 211 213 215 217 219 221 223 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 1515 1516 1517 1518 1519 1520 2226 2227"/>
-      <Unknown index="794" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 189 191 193 195 197 199 201 203 205 207 209 211 213 215 217 219 221 223 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 1515 1516 1517 1518 1519 1520 2226 2227"/>
-      <Unknown index="796" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 189 191 193 195 197 199 201 203 205 207 209 211 213 215 217 219 221 223 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 1515 1516 1517 1518 1519 1520 2226 2227"/>
-      <Unknown index="798" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 189 191 193 195 197 199 201 203 205 207 209 211 213 215 217 219 221 223 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 1515 1516 1517 1518 1519 1520 2226 2227"/>
-      <Unknown index="800" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 189 191 193 195 197 199 201 203 205 207 209 211 213 215 217 219 221 223 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 1515 1516 1517 1518 1519 1520 2226 2227"/>
-      <Unknown index="802" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 201 203 205 207 209 211 213 215 217 219 221 223 225 227 229 231 233 235 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 1536 1537 1538 1539 1540 1541 2226 2227"/>
-      <Unknown index="804" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 201 203 205 207 209 211 213 215 217 219 221 223 225 227 229 231 233 235 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 1536 1537 1538 1539 1540 1541 2226 2227"/>
-      <Unknown index="806" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 201 203 205 207 209 211 213 215 217 219 221 223 225 227 229 231 233 235 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 1536 1537 1538 1539 1540 1541 2226 2227"/>
-      <Unknown index="808" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 201 203 205 207 209 211 213 215 217 219 221 223 225 227 229 231 233 235 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 1536 1537 1538 1539 1540 1541 2226 2227"/>
-      <Unknown index="810" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 201 203 205 207 209 211 213 215 217 219 221 223 225 227 229 231 233 235 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 1536 1537 1538 1539 1540 1541 2226 2227"/>
-      <Unknown index="812" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 201 203 205 207 209 211 213 215 217 219 221 223 225 227 229 231 233 235 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 1536 1537 1538 1539 1540 1541 2226 2227"/>
-      <Unknown index="814" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 213 215 217 219 221 223 225 227 229 231 233 235 237 239 241 243 245 247 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 1557 1558 1559 1560 1561 1562 2226 2227"/>
-      <Unknown index="816" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 213 215 217 219 221 223 225 227 229 231 233 235 237 239 241 243 245 247 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 1557 1558 1559 1560 1561 1562 2226 2227"/>
-      <Unknown index="818" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 213 215 217 219 221 223 225 227 229 231 233 235 237 239 241 243 245 247 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 1557 1558 1559 1560 1561 1562 2226 2227"/>
-      <Unknown index="820" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 213 215 217 219 221 223 225 227 229 231 233 235 237 239 241 243 245 247 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 1557 1558 1559 1560 1561 1562 2226 2227"/>
-      <Unknown index="822" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 213 215 217 219 221 223 225 227 229 231 233 235 237 239 241 243 245 247 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 1557 1558 1559 1560 1561 1562 2226 2227"/>
-      <Unknown index="824" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 213 215 217 219 221 223 225 227 229 231 233 235 237 239 241 243 245 247 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 1557 1558 1559 1560 1561 1562 2226 2227"/>
-      <Unknown index="826" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 225 227 229 231 233 235 237 239 241 243 245 247 249 251 253 255 257 259 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 1578 1579 1580 1581 1582 1583 2226 2227"/>
-      <Unknown index="828" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 225 227 229 231 233 235 237 239 241 243 245 247 249 251 253 255 257 259 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 1578 1579 1580 1581 1582 1583 2226 2227"/>
-      <Unknown index="830" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 225 227 229 231 233 235 237 239 241 243 245 247 249 251 253 255 257 259 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 1578 1579 1580 1581 1582 1583 2226 2227"/>
-      <Unknown index="832" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 225 227 229 231 233 235 237 239 241 243 245 247 249 251 253 255 257 259 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 1578 1579 1580 1581 1582 1583 2226 2227"/>
-      <Unknown index="834" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 225 227 229 231 233 235 237 239 241 243 245 247 249 251 253 255 257 259 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 1578 1579 1580 1581 1582 1583 2226 2227"/>
-      <Unknown index="836" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 225 227 229 231 233 235 237 239 241 243 245 247 249 251 253 255 257 259 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 1578 1579 1580 1581 1582 1583 2226 2227"/>
-      <Unknown index="838" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 237 239 241 243 245 247 249 251 253 255 257 259 261 263 265 267 269 271 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 1599 1600 1601 1602 1603 1604 2226 2227"/>
-      <Unknown index="840" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 237 239 241 243 245 247 249 251 253 255 257 259 261 263 265 267 269 271 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 1599 1600 1601 1602 1603 1604 2226 2227"/>
-      <Unknown index="842" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 237 239 241 243 245 247 249 251 253 255 257 259 261 263 265 267 269 271 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 1599 1600 1601 1602 1603 1604 2226 2227"/>
-      <Unknown index="844" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 237 239 241 243 245 247 249 251 253 255 257 259 261 263 265 267 269 271 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 1599 1600 1601 1602 1603 1604 2226 2227"/>
-      <Unknown index="846" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 237 239 241 243 245 247 249 251 253 255 257 259 261 263 265 267 269 271 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 1599 1600 1601 1602 1603 1604 2226 2227"/>
-      <Unknown index="848" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 237 239 241 243 245 247 249 251 253 255 257 259 261 263 265 267 269 271 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 1599 1600 1601 1602 1603 1604 2226 2227"/>
-      <Unknown index="850" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 249 251 253 255 257 259 261 263 265 267 269 271 273 275 277 279 281 283 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 1620 1621 1622 1623 1624 1625 2226 2227"/>
-      <Unknown index="852" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 249 251 253 255 257 259 261 263 265 267 269 271 273 275 277 279 281 283 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 1620 1621 1622 1623 1624 1625 2226 2227"/>
-      <Unknown index="854" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 249 251 253 255 257 259 261 263 265 267 269 271 273 275 277 279 281 283 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 1620 1621 1622 1623 1624 1625 2226 2227"/>
-      <Unknown index="856" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 249 251 253 255 257 259 261 263 265 267 269 271 273 275 277 279 281 283 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 1620 1621 1622 1623 1624 1625 2226 2227"/>
-      <Unknown index="858" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 249 251 253 255 257 259 261 263 265 267 269 271 273 275 277 279 281 283 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 1620 1621 1622 1623 1624 1625 2226 2227"/>
-      <Unknown index="860" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 249 251 253 255 257 259 261 263 265 267 269 271 273 275 277 279 281 283 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 1620 1621 1622 1623 1624 1625 2226 2227"/>
-      <Unknown index="862" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 261 263 265 267 269 271 273 275 277 279 281 283 285 287 289 291 293 295 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 1641 1642 1643 1644 1645 1646 2226 2227"/>
-      <Unknown index="864" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 261 263 265 267 269 271 273 275 277 279 281 283 285 287 289 291 293 295 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 1641 1642 1643 1644 1645 1646 2226 2227"/>
-      <Unknown index="866" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 261 263 265 267 269 271 273 275 277 279 281 283 285 287 289 291 293 295 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 1641 1642 1643 1644 1645 1646 2226 2227"/>
-      <Unknown index="868" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 261 263 265 267 269 271 273 275 277 279 281 283 285 287 289 291 293 295 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 1641 1642 1643 1644 1645 1646 2226 2227"/>
-      <Unknown index="870" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 261 263 265 267 269 271 273 275 277 279 281 283 285 287 289 291 293 295 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 1641 1642 1643 1644 1645 1646 2226 2227"/>
-      <Unknown index="872" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 261 263 265 267 269 271 273 275 277 279 281 283 285 287 289 291 293 295 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 1641 1642 1643 1644 1645 1646 2226 2227"/>
-      <Unknown index="874" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 273 275 277 279 281 283 285 287 289 291 293 295 297 299 301 303 305 307 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 1662 1663 1664 1665 1666 1667 2226 2227"/>
-      <Unknown index="876" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 273 275 277 279 281 283 285 287 289 291 293 295 297 299 301 303 305 307 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 1662 1663 1664 1665 1666 1667 2226 2227"/>
-      <Unknown index="878" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 273 275 277 279 281 283 285 287 289 291 293 295 297 299 301 303 305 307 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 1662 1663 1664 1665 1666 1667 2226 2227"/>
-      <Unknown index="880" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 273 275 277 279 281 283 285 287 289 291 293 295 297 299 301 303 305 307 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 1662 1663 1664 1665 1666 1667 2226 2227"/>
-      <Unknown index="882" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 273 275 277 279 281 283 285 287 289 291 293 295 297 299 301 303 305 307 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 1662 1663 1664 1665 1666 1667 2226 2227"/>
-      <Unknown index="884" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 273 275 277 279 281 283 285 287 289 291 293 295 297 299 301 303 305 307 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 1662 1663 1664 1665 1666 1667 2226 2227"/>
-      <Unknown index="886" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 285 287 289 291 293 295 297 299 301 303 305 307 309 311 313 315 317 319 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 1683 1684 1685 1686 1687 1688 2226 2227"/>
-      <Unknown index="888" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 285 287 289 291 293 295 297 299 301 303 305 307 309 311 313 315 317 319 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 1683 1684 1685 1686 1687 1688 2226 2227"/>
-      <Unknown index="890" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 285 287 289 291 293 295 297 299 301 303 305 307 309 311 313 315 317 319 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 1683 1684 1685 1686 1687 1688 2226 2227"/>
-      <Unknown index="892" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 285 287 289 291 293 295 297 299 301 303 305 307 309 311 313 315 317 319 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 1683 1684 1685 1686 1687 1688 2226 2227"/>
-      <Unknown index="894" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 285 287 289 291 293 295 297 299 301 303 305 307 309 311 313 315 317 319 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 1683 1684 1685 1686 1687 1688 2226 2227"/>
-      <Unknown index="896" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 285 287 289 291 293 295 297 299 301 303 305 307 309 311 313 315 317 319 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 1683 1684 1685 1686 1687 1688 2226 2227"/>
-      <Unknown index="898" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 297 299 301 303 305 307 309 311 313 315 317 319 321 323 325 327 329 331 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 1704 1705 1706 1707 1708 1709 2226 2227"/>
-      <Unknown index="900" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 297 299 301 303 305 307 309 311 313 315 317 319 321 323 325 327 329 331 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 1704 1705 1706 1707 1708 1709 2226 2227"/>
-      <Unknown index="902" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 297 299 301 303 305 307 309 311 313 315 317 319 321 323 325 327 329 331 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 1704 1705 1706 1707 1708 1709 2226 2227"/>
-      <Unknown index="904" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 297 299 301 303 305 307 309 311 313 315 317 319 321 323 325 327 329 331 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 1704 1705 1706 1707 1708 1709 2226 2227"/>
-      <Unknown index="906" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 297 299 301 303 305 307 309 311 313 315 317 319 321 323 325 327 329 331 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 1704 1705 1706 1707 1708 1709 2226 2227"/>
-      <Unknown index="908" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 297 299 301 303 305 307 309 311 313 315 317 319 321 323 325 327 329 331 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 1704 1705 1706 1707 1708 1709 2226 2227"/>
-      <Unknown index="910" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 309 311 313 315 317 319 321 323 325 327 329 331 333 335 337 339 341 343 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 1725 1726 1727 1728 1729 1730 2226 2227"/>
-      <Unknown index="912" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 309 311 313 315 317 319 321 323 325 327 329 331 333 335 337 339 341 343 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 1725 1726 1727 1728 1729 1730 2226 2227"/>
-      <Unknown index="914" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 309 311 313 315 317 319 321 323 325 327 329 331 333 335 337 339 341 343 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 1725 1726 1727 1728 1729 1730 2226 2227"/>
-      <Unknown index="916" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 309 311 313 315 317 319 321 323 325 327 329 331 333 335 337 339 341 343 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 1725 1726 1727 1728 1729 1730 2226 2227"/>
-      <Unknown index="918" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 309 311 313 315 317 319 321 323 325 327 329 331 333 335 337 339 341 343 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 1725 1726 1727 1728 1729 1730 2226 2227"/>
-      <Unknown index="920" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 309 311 313 315 317 319 321 323 325 327 329 331 333 335 337 339 341 343 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 1725 1726 1727 1728 1729 1730 2226 2227"/>
-      <Unknown index="922" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 321 323 325 327 329 331 333 335 337 339 341 343 345 347 349 351 353 355 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 1746 1747 1748 1749 1750 1751 2226 2227"/>
-      <Unknown index="924" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 321 323 325 327 329 331 333 335 337 339 341 343 345 347 349 351 353 355 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 1746 1747 1748 1749 1750 1751 2226 2227"/>
-      <Unknown index="926" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 321 323 325 327 329 331 333 335 337 339 341 343 345 347 349 351 353 355 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 1746 1747 1748 1749 1750 1751 2226 2227"/>
-      <Unknown index="928" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 321 323 325 327 329 331 333 335 337 339 341 343 345 347 349 351 353 355 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 1746 1747 1748 1749 1750 1751 2226 2227"/>
-      <Unknown index="930" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 321 323 325 327 329 331 333 335 337 339 341 343 345 347 349 351 353 355 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 1746 1747 1748 1749 1750 1751 2226 2227"/>
-      <Unknown index="932" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 321 323 325 327 329 331 333 335 337 339 341 343 345 347 349 351 353 355 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 1746 1747 1748 1749 1750 1751 2226 2227"/>
-      <Unknown index="934" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 333 335 337 339 341 343 345 347 349 351 353 355 357 359 361 363 365 367 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 1767 1768 1769 1770 1771 1772 2226 2227"/>
-      <Unknown index="936" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 333 335 337 339 341 343 345 347 349 351 353 355 357 359 361 363 365 367 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 1767 1768 1769 1770 1771 1772 2226 2227"/>
-      <Unknown index="938" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 333 335 337 339 341 343 345 347 349 351 353 355 357 359 361 363 365 367 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 1767 1768 1769 1770 1771 1772 2226 2227"/>
-      <Unknown index="940" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 333 335 337 339 341 343 345 347 349 351 353 355 357 359 361 363 365 367 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 1767 1768 1769 1770 1771 1772 2226 2227"/>
-      <Unknown index="942" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 333 335 337 339 341 343 345 347 349 351 353 355 357 359 361 363 365 367 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 1767 1768 1769 1770 1771 1772 2226 2227"/>
-      <Unknown index="944" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 333 335 337 339 341 343 345 347 349 351 353 355 357 359 361 363 365 367 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 1767 1768 1769 1770 1771 1772 2226 2227"/>
-      <Unknown index="946" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 345 347 349 351 353 355 357 359 361 363 365 367 369 371 373 375 377 379 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 1788 1789 1790 1791 1792 1793 2226 2227"/>
-      <Unknown index="948" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 345 347 349 351 353 355 357 359 361 363 365 367 369 371 373 375 377 379 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 1788 1789 1790 1791 1792 1793 2226 2227"/>
-      <Unknown index="950" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 345 347 349 351 353 355 357 359 361 363 365 367 369 371 373 375 377 379 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 1788 1789 1790 1791 1792 1793 2226 2227"/>
-      <Unknown index="952" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 345 347 349 351 353 355 357 359 361 363 365 367 369 371 373 375 377 379 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 1788 1789 1790 1791 1792 1793 2226 2227"/>
-      <Unknown index="954" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 345 347 349 351 353 355 357 359 361 363 365 367 369 371 373 375 377 379 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 1788 1789 1790 1791 1792 1793 2226 2227"/>
-      <Unknown index="956" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 345 347 349 351 353 355 357 359 361 363 365 367 369 371 373 375 377 379 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 1788 1789 1790 1791 1792 1793 2226 2227"/>
-      <Unknown index="958" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 357 359 361 363 365 367 369 371 373 375 377 379 381 383 385 387 389 391 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 1809 1810 1811 1812 1813 1814 2226 2227"/>
-      <Unknown index="960" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 357 359 361 363 365 367 369 371 373 375 377 379 381 383 385 387 389 391 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 1809 1810 1811 1812 1813 1814 2226 2227"/>
-      <Unknown index="962" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 357 359 361 363 365 367 369 371 373 375 377 379 381 383 385 387 389 391 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 1809 1810 1811 1812 1813 1814 2226 2227"/>
-      <Unknown index="964" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 357 359 361 363 365 367 369 371 373 375 377 379 381 383 385 387 389 391 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 1809 1810 1811 1812 1813 1814 2226 2227"/>
-      <Unknown index="966" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 357 359 361 363 365 367 369 371 373 375 377 379 381 383 385 387 389 391 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 1809 1810 1811 1812 1813 1814 2226 2227"/>
-      <Unknown index="968" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 357 359 361 363 365 367 369 371 373 375 377 379 381 383 385 387 389 391 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 1809 1810 1811 1812 1813 1814 2226 2227"/>
-      <Unknown index="970" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1830 1831 1832 1833 1834 1835 2226 2227"/>
-      <Unknown index="972" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1830 1831 1832 1833 1834 1835 2226 2227"/>
-      <Unknown index="974" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1830 1831 1832 1833 1834 1835 2226 2227"/>
-      <Unknown index="976" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1830 1831 1832 1833 1834 1835 2226 2227"/>
-      <Unknown index="978" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1830 1831 1832 1833 1834 1835 2226 2227"/>
-      <Unknown index="980" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1830 1831 1832 1833 1834 1835 2226 2227"/>
-      <Unknown index="982" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1851 1852 1853 1854 1855 1856 2226 2227"/>
-      <Unknown index="984" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1851 1852 1853 1854 1855 1856 2226 2227"/>
-      <Unknown index="986" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1851 1852 1853 1854 1855 1856 2226 2227"/>
-      <Unknown index="988" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1851 1852 1853 1854 1855 1856 2226 2227"/>
-      <Unknown index="990" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1851 1852 1853 1854 1855 1856 2226 2227"/>
-      <Unknown index="992" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1851 1852 1853 1854 1855 1856 2226 2227"/>
-      <Unknown index="994" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1872 1873 1874 1875 1876 1877 2226 2227"/>
-      <Unknown index="996" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1872 1873 1874 1875 1876 1877 2226 2227"/>
-      <Unknown index="998" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1872 1873 1874 1875 1876 1877 2226 2227"/>
-      <Unknown index="1000" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1872 1873 1874 1875 1876 1877 2226 2227"/>
-      <Unknown index="1002" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1872 1873 1874 1875 1876 1877 2226 2227"/>
-      <Unknown index="1004" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1872 1873 1874 1875 1876 1877 2226 2227"/>
-      <Unknown index="1006" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1893 1894 1895 1896 1897 1898 2226 2227"/>
-      <Unknown index="1008" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1893 1894 1895 1896 1897 1898 2226 2227"/>
-      <Unknown index="1010" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1893 1894 1895 1896 1897 1898 2226 2227"/>
-      <Unknown index="1012" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1893 1894 1895 1896 1897 1898 2226 2227"/>
-      <Unknown index="1014" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1893 1894 1895 1896 1897 1898 2226 2227"/>
-      <Unknown index="1016" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1893 1894 1895 1896 1897 1898 2226 2227"/>
-      <Unknown index="1018" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1914 1915 1916 1917 1918 1919 2226 2227"/>
-      <Unknown index="1020" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1914 1915 1916 1917 1918 1919 2226 2227"/>
-      <Unknown index="1022" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1914 1915 1916 1917 1918 1919 2226 2227"/>
-      <Unknown index="1024" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1914 1915 1916 1917 1918 1919 2226 2227"/>
-      <Unknown index="1026" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1914 1915 1916 1917 1918 1919 2226 2227"/>
-      <Unknown index="1028" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1914 1915 1916 1917 1918 1919 2226 2227"/>
-      <Unknown index="1030" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1935 1936 1937 1938 1939 1940 2226 2227"/>
-      <Unknown index="1032" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1935 1936 1937 1938 1939 1940 2226 2227"/>
-      <Unknown index="1034" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1935 1936 1937 1938 1939 1940 2226 2227"/>
-      <Unknown index="1036" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1935 1936 1937 1938 1939 1940 2226 2227"/>
-      <Unknown index="1038" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1935 1936 1937 1938 1939 1940 2226 2227"/>
-      <Unknown index="1040" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1935 1936 1937 1938 1939 1940 2226 2227"/>
-      <Unknown index="1042" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1956 1957 1958 1959 1960 1961 2226 2227"/>
-      <Unknown index="1044" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1956 1957 1958 1959 1960 1961 2226 2227"/>
-      <Unknown index="1046" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1956 1957 1958 1959 1960 1961 2226 2227"/>
-      <Unknown index="1048" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1956 1957 1958 1959 1960 1961 2226 2227"/>
-      <Unknown index="1050" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1956 1957 1958 1959 1960 1961 2226 2227"/>
-      <Unknown index="1052" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1956 1957 1958 1959 1960 1961 2226 2227"/>
-      <Unknown index="1054" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1977 1978 1979 1980 1981 1982 2226 2227"/>
-      <Unknown index="1056" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1977 1978 1979 1980 1981 1982 2226 2227"/>
-      <Unknown index="1058" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1977 1978 1979 1980 1981 1982 2226 2227"/>
-      <Unknown index="1060" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1977 1978 1979 1980 1981 1982 2226 2227"/>
-      <Unknown index="1062" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1977 1978 1979 1980 1981 1982 2226 2227"/>
-      <Unknown index="1064" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1977 1978 1979 1980 1981 1982 2226 2227"/>
-      <Unknown index="1066" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 465 467 469 471 473 475 477 479 481 483 485 487 489 491 493 495 497 499 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1998 1999 2000 2001 2002 2003 2226 2227"/>
-      <Unknown index="1068" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 465 467 469 471 473 475 477 479 481 483 485 487 489 491 493 495 497 499 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1998 1999 2000 2001 2002 2003 2226 2227"/>
-      <Unknown index="1070" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 465 467 469 471 473 475 477 479 481 483 485 487 489 491 493 495 497 499 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1998 1999 2000 2001 2002 2003 2226 2227"/>
-      <Unknown index="1072" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 465 467 469 471 473 475 477 479 481 483 485 487 489 491 493 495 497 499 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1998 1999 2000 2001 2002 2003 2226 2227"/>
-      <Unknown index="1074" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 465 467 469 471 473 475 477 479 481 483 485 487 489 491 493 495 497 499 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1998 1999 2000 2001 2002 2003 2226 2227"/>
-      <Unknown index="1076" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 465 467 469 471 473 475 477 479 481 483 485 487 489 491 493 495 497 499 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1998 1999 2000 2001 2002 2003 2226 2227"/>
-      <Unknown index="1078" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 477 479 481 483 485 487 489 491 493 495 497 499 501 503 505 507 509 511 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 2019 2020 2021 2022 2023 2024 2226 2227"/>
-      <Unknown index="1080" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 477 479 481 483 485 487 489 491 493 495 497 499 501 503 505 507 509 511 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 2019 2020 2021 2022 2023 2024 2226 2227"/>
-      <Unknown index="1082" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 477 479 481 483 485 487 489 491 493 495 497 499 501 503 505 507 509 511 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 2019 2020 2021 2022 2023 2024 2226 2227"/>
-      <Unknown index="1084" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 477 479 481 483 485 487 489 491 493 495 497 499 501 503 505 507 509 511 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 2019 2020 2021 2022 2023 2024 2226 2227"/>
-      <Unknown index="1086" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 477 479 481 483 485 487 489 491 493 495 497 499 501 503 505 507 509 511 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 2019 2020 2021 2022 2023 2024 2226 2227"/>
-      <Unknown index="1088" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 477 479 481 483 485 487 489 491 493 495 497 499 501 503 505 507 509 511 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 2019 2020 2021 2022 2023 2024 2226 2227"/>
-      <Unknown index="1090" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 489 491 493 495 497 499 501 503 505 507 509 511 513 515 517 519 521 523 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 2040 2041 2042 2043 2044 2045 2226 2227"/>
-      <Unknown index="1092" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 489 491 493 495 497 499 501 503 505 507 509 511 513 515 517 519 521 523 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 2040 2041 2042 2043 2044 2045 2226 2227"/>
-      <Unknown index="1094" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 489 491 493 495 497 499 501 503 505 507 509 511 513 515 517 519 521 523 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 2040 2041 2042 2043 2044 2045 2226 2227"/>
-      <Unknown index="1096" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 489 491 493 495 497 499 501 503 505 507 509 511 513 515 517 519 521 523 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 2040 2041 2042 2043 2044 2045 2226 2227"/>
-      <Unknown index="1098" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 489 491 493 495 497 499 501 503 505 507 509 511 513 515 517 519 521 523 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 2040 2041 2042 2043 2044 2045 2226 2227"/>
-      <Unknown index="1100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 489 491 493 495 497 499 501 503 505 507 509 511 513 515 517 519 521 523 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 2040 2041 2042 2043 2044 2045 2226 2227"/>
-      <Unknown index="1102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 501 503 505 507 509 511 513 515 517 519 521 523 525 527 529 531 533 535 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 2061 2062 2063 2064 2065 2066 2226 2227"/>
-      <Unknown index="1104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 501 503 505 507 509 511 513 515 517 519 521 523 525 527 529 531 533 535 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 2061 2062 2063 2064 2065 2066 2226 2227"/>
-      <Unknown index="1106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 501 503 505 507 509 511 513 515 517 519 521 523 525 527 529 531 533 535 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 2061 2062 2063 2064 2065 2066 2226 2227"/>
-      <Unknown index="1108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 501 503 505 507 509 511 513 515 517 519 521 523 525 527 529 531 533 535 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 2061 2062 2063 2064 2065 2066 2226 2227"/>
-      <Unknown index="1110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 501 503 505 507 509 511 513 515 517 519 521 523 525 527 529 531 533 535 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 2061 2062 2063 2064 2065 2066 2226 2227"/>
-      <Unknown index="1112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 501 503 505 507 509 511 513 515 517 519 521 523 525 527 529 531 533 535 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 2061 2062 2063 2064 2065 2066 2226 2227"/>
-      <Unknown index="1114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 513 515 517 519 521 523 525 527 529 531 533 535 537 539 541 543 545 547 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 2082 2083 2084 2085 2086 2087 2226 2227"/>
-      <Unknown index="1116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 513 515 517 519 521 523 525 527 529 531 533 535 537 539 541 543 545 547 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 2082 2083 2084 2085 2086 2087 2226 2227"/>
-      <Unknown index="1118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 513 515 517 519 521 523 525 527 529 531 533 535 537 539 541 543 545 547 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 2082 2083 2084 2085 2086 2087 2226 2227"/>
-      <Unknown index="1120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 513 515 517 519 521 523 525 527 529 531 533 535 537 539 541 543 545 547 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 2082 2083 2084 2085 2086 2087 2226 2227"/>
-      <Unknown index="1122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 513 515 517 519 521 523 525 527 529 531 533 535 537 539 541 543 545 547 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 2082 2083 2084 2085 2086 2087 2226 2227"/>
-      <Unknown index="1124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 513 515 517 519 521 523 525 527 529 531 533 535 537 539 541 543 545 547 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 2082 2083 2084 2085 2086 2087 2226 2227"/>
-      <Unknown index="1126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 525 527 529 531 533 535 537 539 541 543 545 547 549 551 553 555 557 559 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 2103 2104 2105 2106 2107 2108 2226 2227"/>
-      <Unknown index="1128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 525 527 529 531 533 535 537 539 541 543 545 547 549 551 553 555 557 559 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 2103 2104 2105 2106 2107 2108 2226 2227"/>
-      <Unknown index="1130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 525 527 529 531 533 535 537 539 541 543 545 547 549 551 553 555 557 559 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 2103 2104 2105 2106 2107 2108 2226 2227"/>
-      <Unknown index="1132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 525 527 529 531 533 535 537 539 541 543 545 547 549 551 553 555 557 559 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 2103 2104 2105 2106 2107 2108 2226 2227"/>
-      <Unknown index="1134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 525 527 529 531 533 535 537 539 541 543 545 547 549 551 553 555 557 559 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 2103 2104 2105 2106 2107 2108 2226 2227"/>
-      <Unknown index="1136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 525 527 529 531 533 535 537 539 541 543 545 547 549 551 553 555 557 559 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 2103 2104 2105 2106 2107 2108 2226 2227"/>
-      <Unknown index="1138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 537 539 541 543 545 547 549 551 553 555 557 559 561 563 565 567 569 571 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 2124 2125 2126 2127 2128 2129 2226 2227"/>
-      <Unknown index="1140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 537 539 541 543 545 547 549 551 553 555 557 559 561 563 565 567 569 571 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 2124 2125 2126 2127 2128 2129 2226 2227"/>
-      <Unknown index="1142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 537 539 541 543 545 547 549 551 553 555 557 559 561 563 565 567 569 571 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 2124 2125 2126 2127 2128 2129 2226 2227"/>
-      <Unknown index="1144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 537 539 541 543 545 547 549 551 553 555 557 559 561 563 565 567 569 571 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 2124 2125 2126 2127 2128 2129 2226 2227"/>
-      <Unknown index="1146" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 537 539 541 543 545 547 549 551 553 555 557 559 561 563 565 567 569 571 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 2124 2125 2126 2127 2128 2129 2226 2227"/>
-      <Unknown index="1148" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 537 539 541 543 545 547 549 551 553 555 557 559 561 563 565 567 569 571 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 2124 2125 2126 2127 2128 2129 2226 2227"/>
-      <Unknown index="1150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 549 551 553 555 557 559 561 563 565 567 569 571 573 575 577 579 581 583 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 2145 2146 2147 2148 2149 2150 2226 2227"/>
-      <Unknown index="1152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 549 551 553 555 557 559 561 563 565 567 569 571 573 575 577 579 581 583 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 2145 2146 2147 2148 2149 2150 2226 2227"/>
-      <Unknown index="1154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 549 551 553 555 557 559 561 563 565 567 569 571 573 575 577 579 581 583 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 2145 2146 2147 2148 2149 2150 2226 2227"/>
-      <Unknown index="1156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 549 551 553 555 557 559 561 563 565 567 569 571 573 575 577 579 581 583 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 2145 2146 2147 2148 2149 2150 2226 2227"/>
-      <Unknown index="1158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 549 551 553 555 557 559 561 563 565 567 569 571 573 575 577 579 581 583 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 2145 2146 2147 2148 2149 2150 2226 2227"/>
-      <Unknown index="1160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 549 551 553 555 557 559 561 563 565 567 569 571 573 575 577 579 581 583 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 2145 2146 2147 2148 2149 2150 2226 2227"/>
-      <Unknown index="1162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 561 563 565 567 569 571 573 575 577 579 581 583 585 587 589 591 593 595 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2166 2167 2168 2169 2170 2171 2226 2227"/>
-      <Unknown index="1164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 561 563 565 567 569 571 573 575 577 579 581 583 585 587 589 591 593 595 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2166 2167 2168 2169 2170 2171 2226 2227"/>
-      <Unknown index="1166" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 561 563 565 567 569 571 573 575 577 579 581 583 585 587 589 591 593 595 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2166 2167 2168 2169 2170 2171 2226 2227"/>
-      <Unknown index="1168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 561 563 565 567 569 571 573 575 577 579 581 583 585 587 589 591 593 595 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2166 2167 2168 2169 2170 2171 2226 2227"/>
-      <Unknown index="1170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 561 563 565 567 569 571 573 575 577 579 581 583 585 587 589 591 593 595 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2166 2167 2168 2169 2170 2171 2226 2227"/>
-      <Unknown index="1172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 561 563 565 567 569 571 573 575 577 579 581 583 585 587 589 591 593 595 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2166 2167 2168 2169 2170 2171 2226 2227"/>
-      <Unknown index="1174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 573 575 577 579 581 583 585 587 589 591 593 595 597 599 601 603 605 607 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2187 2188 2189 2190 2191 2192 2226 2227"/>
-      <Unknown index="1176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 573 575 577 579 581 583 585 587 589 591 593 595 597 599 601 603 605 607 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2187 2188 2189 2190 2191 2192 2226 2227"/>
-      <Unknown index="1178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 573 575 577 579 581 583 585 587 589 591 593 595 597 599 601 603 605 607 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2187 2188 2189 2190 2191 2192 2226 2227"/>
-      <Unknown index="1180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 573 575 577 579 581 583 585 587 589 591 593 595 597 599 601 603 605 607 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2187 2188 2189 2190 2191 2192 2226 2227"/>
-      <Unknown index="1182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 573 575 577 579 581 583 585 587 589 591 593 595 597 599 601 603 605 607 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2187 2188 2189 2190 2191 2192 2226 2227"/>
-      <Unknown index="1184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 573 575 577 579 581 583 585 587 589 591 593 595 597 599 601 603 605 607 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2187 2188 2189 2190 2191 2192 2226 2227"/>
-      <Unknown index="1186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 585 587 589 591 593 595 597 599 601 603 605 607 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2208 2209 2210 2211 2212 2213 2226 2227"/>
-      <Unknown index="1188" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 585 587 589 591 593 595 597 599 601 603 605 607 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2208 2209 2210 2211 2212 2213 2226 2227"/>
-      <Unknown index="1190" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 585 587 589 591 593 595 597 599 601 603 605 607 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2208 2209 2210 2211 2212 2213 2226 2227"/>
-      <Unknown index="1192" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 585 587 589 591 593 595 597 599 601 603 605 607 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2208 2209 2210 2211 2212 2213 2226 2227"/>
-      <Unknown index="1194" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 585 587 589 591 593 595 597 599 601 603 605 607 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2208 2209 2210 2211 2212 2213 2226 2227"/>
-      <Unknown index="1196" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 585 587 589 591 593 595 597 599 601 603 605 607 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2208 2209 2210 2211 2212 2213 2226 2227"/>
-      <Unknown index="1197" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1198" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1199" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1206" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 2226 2227"/>
-      <Unknown index="1207" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 23 2226 2227"/>
-      <Unknown index="1208" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 25 2226 2227"/>
-      <Unknown index="1209" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 27 2226 2227"/>
-      <Unknown index="1210" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 29 2226 2227"/>
-      <Unknown index="1211" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 31 2226 2227"/>
-      <Unknown index="1212" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 609 2226 2227"/>
-      <Unknown index="1213" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 611 2226 2227"/>
-      <Unknown index="1214" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 613 2226 2227"/>
-      <Unknown index="1215" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 615 2226 2227"/>
-      <Unknown index="1216" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 617 2226 2227"/>
-      <Unknown index="1217" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 619 2226 2227"/>
-      <Unknown index="1218" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1219" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1220" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1227" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 33 2226 2227"/>
-      <Unknown index="1228" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 35 2226 2227"/>
-      <Unknown index="1229" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 37 2226 2227"/>
-      <Unknown index="1230" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 39 2226 2227"/>
-      <Unknown index="1231" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 41 2226 2227"/>
-      <Unknown index="1232" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 43 2226 2227"/>
-      <Unknown index="1233" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 621 2226 2227"/>
-      <Unknown index="1234" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 623 2226 2227"/>
-      <Unknown index="1235" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 625 2226 2227"/>
-      <Unknown index="1236" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 627 2226 2227"/>
-      <Unknown index="1237" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 629 2226 2227"/>
-      <Unknown index="1238" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 631 2226 2227"/>
-      <Unknown index="1239" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1240" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1241" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1248" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 45 2226 2227"/>
-      <Unknown index="1249" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 47 2226 2227"/>
-      <Unknown index="1250" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 49 2226 2227"/>
-      <Unknown index="1251" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 51 2226 2227"/>
-      <Unknown index="1252" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 53 2226 2227"/>
-      <Unknown index="1253" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 55 2226 2227"/>
-      <Unknown index="1254" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 633 2226 2227"/>
-      <Unknown index="1255" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 635 2226 2227"/>
-      <Unknown index="1256" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 637 2226 2227"/>
-      <Unknown index="1257" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 639 2226 2227"/>
-      <Unknown index="1258" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 641 2226 2227"/>
-      <Unknown index="1259" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 643 2226 2227"/>
-      <Unknown index="1260" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1261" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1262" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1269" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 57 2226 2227"/>
-      <Unknown index="1270" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 59 2226 2227"/>
-      <Unknown index="1271" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 2226 2227"/>
-      <Unknown index="1272" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 63 2226 2227"/>
-      <Unknown index="1273" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 65 2226 2227"/>
-      <Unknown index="1274" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 67 2226 2227"/>
-      <Unknown index="1275" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 645 2226 2227"/>
-      <Unknown index="1276" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 647 2226 2227"/>
-      <Unknown index="1277" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 649 2226 2227"/>
-      <Unknown index="1278" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 651 2226 2227"/>
-      <Unknown index="1279" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 653 2226 2227"/>
-      <Unknown index="1280" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 655 2226 2227"/>
-      <Unknown index="1281" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1282" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1283" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1290" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 69 2226 2227"/>
-      <Unknown index="1291" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 71 2226 2227"/>
-      <Unknown index="1292" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 73 2226 2227"/>
-      <Unknown index="1293" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 2226 2227"/>
-      <Unknown index="1294" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 77 2226 2227"/>
-      <Unknown index="1295" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 79 2226 2227"/>
-      <Unknown index="1296" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 657 2226 2227"/>
-      <Unknown index="1297" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 659 2226 2227"/>
-      <Unknown index="1298" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 661 2226 2227"/>
-      <Unknown index="1299" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 663 2226 2227"/>
-      <Unknown index="1300" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 665 2226 2227"/>
-      <Unknown index="1301" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 667 2226 2227"/>
-      <Unknown index="1302" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1303" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1304" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1311" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 81 2226 2227"/>
-      <Unknown index="1312" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 83 2226 2227"/>
-      <Unknown index="1313" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 85 2226 2227"/>
-      <Unknown index="1314" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 87 2226 2227"/>
-      <Unknown index="1315" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 89 2226 2227"/>
-      <Unknown index="1316" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 91 2226 2227"/>
-      <Unknown index="1317" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 669 2226 2227"/>
-      <Unknown index="1318" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 671 2226 2227"/>
-      <Unknown index="1319" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 673 2226 2227"/>
-      <Unknown index="1320" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 675 2226 2227"/>
-      <Unknown index="1321" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 677 2226 2227"/>
-      <Unknown index="1322" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 679 2226 2227"/>
-      <Unknown index="1323" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1324" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1325" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1332" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 93 2226 2227"/>
-      <Unknown index="1333" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 95 2226 2227"/>
-      <Unknown index="1334" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 97 2226 2227"/>
-      <Unknown index="1335" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 99 2226 2227"/>
-      <Unknown index="1336" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 101 2226 2227"/>
-      <Unknown index="1337" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 103 2226 2227"/>
-      <Unknown index="1338" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 681 2226 2227"/>
-      <Unknown index="1339" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 683 2226 2227"/>
-      <Unknown index="1340" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 685 2226 2227"/>
-      <Unknown index="1341" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 687 2226 2227"/>
-      <Unknown index="1342" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 689 2226 2227"/>
-      <Unknown index="1343" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 691 2226 2227"/>
-      <Unknown index="1344" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1345" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1346" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1353" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 105 2226 2227"/>
-      <Unknown index="1354" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 107 2226 2227"/>
-      <Unknown index="1355" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 109 2226 2227"/>
-      <Unknown index="1356" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 111 2226 2227"/>
-      <Unknown index="1357" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 113 2226 2227"/>
-      <Unknown index="1358" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 115 2226 2227"/>
-      <Unknown index="1359" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 693 2226 2227"/>
-      <Unknown index="1360" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 695 2226 2227"/>
-      <Unknown index="1361" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 697 2226 2227"/>
-      <Unknown index="1362" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 699 2226 2227"/>
-      <Unknown index="1363" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 701 2226 2227"/>
-      <Unknown index="1364" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 703 2226 2227"/>
-      <Unknown index="1365" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1366" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1367" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1374" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 117 2226 2227"/>
-      <Unknown index="1375" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 119 2226 2227"/>
-      <Unknown index="1376" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 121 2226 2227"/>
-      <Unknown index="1377" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 123 2226 2227"/>
-      <Unknown index="1378" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 125 2226 2227"/>
-      <Unknown index="1379" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 127 2226 2227"/>
-      <Unknown index="1380" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 705 2226 2227"/>
-      <Unknown index="1381" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 707 2226 2227"/>
-      <Unknown index="1382" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 709 2226 2227"/>
-      <Unknown index="1383" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 711 2226 2227"/>
-      <Unknown index="1384" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 713 2226 2227"/>
-      <Unknown index="1385" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 715 2226 2227"/>
-      <Unknown index="1386" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1387" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1388" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1395" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 129 2226 2227"/>
-      <Unknown index="1396" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 131 2226 2227"/>
-      <Unknown index="1397" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 133 2226 2227"/>
-      <Unknown index="1398" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 135 2226 2227"/>
-      <Unknown index="1399" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 137 2226 2227"/>
-      <Unknown index="1400" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 139 2226 2227"/>
-      <Unknown index="1401" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 717 2226 2227"/>
-      <Unknown index="1402" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 719 2226 2227"/>
-      <Unknown index="1403" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 721 2226 2227"/>
-      <Unknown index="1404" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 723 2226 2227"/>
-      <Unknown index="1405" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 725 2226 2227"/>
-      <Unknown index="1406" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 727 2226 2227"/>
-      <Unknown index="1407" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1408" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1409" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1416" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 141 2226 2227"/>
-      <Unknown index="1417" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 143 2226 2227"/>
-      <Unknown index="1418" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 145 2226 2227"/>
-      <Unknown index="1419" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 147 2226 2227"/>
-      <Unknown index="1420" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 149 2226 2227"/>
-      <Unknown index="1421" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 151 2226 2227"/>
-      <Unknown index="1422" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 729 2226 2227"/>
-      <Unknown index="1423" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 731 2226 2227"/>
-      <Unknown index="1424" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 733 2226 2227"/>
-      <Unknown index="1425" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 735 2226 2227"/>
-      <Unknown index="1426" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 737 2226 2227"/>
-      <Unknown index="1427" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 739 2226 2227"/>
-      <Unknown index="1428" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1429" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1430" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1437" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 153 2226 2227"/>
-      <Unknown index="1438" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 155 2226 2227"/>
-      <Unknown index="1439" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 157 2226 2227"/>
-      <Unknown index="1440" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 159 2226 2227"/>
-      <Unknown index="1441" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 161 2226 2227"/>
-      <Unknown index="1442" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 163 2226 2227"/>
-      <Unknown index="1443" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 741 2226 2227"/>
-      <Unknown index="1444" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 743 2226 2227"/>
-      <Unknown index="1445" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 745 2226 2227"/>
-      <Unknown index="1446" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 747 2226 2227"/>
-      <Unknown index="1447" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 749 2226 2227"/>
-      <Unknown index="1448" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 751 2226 2227"/>
-      <Unknown index="1449" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1450" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1451" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1458" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 165 2226 2227"/>
-      <Unknown index="1459" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 167 2226 2227"/>
-      <Unknown index="1460" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 169 2226 2227"/>
-      <Unknown index="1461" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 171 2226 2227"/>
-      <Unknown index="1462" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 173 2226 2227"/>
-      <Unknown index="1463" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 175 2226 2227"/>
-      <Unknown index="1464" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 753 2226 2227"/>
-      <Unknown index="1465" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 755 2226 2227"/>
-      <Unknown index="1466" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 757 2226 2227"/>
-      <Unknown index="1467" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 759 2226 2227"/>
-      <Unknown index="1468" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 761 2226 2227"/>
-      <Unknown index="1469" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 763 2226 2227"/>
-      <Unknown index="1470" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1471" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1472" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1479" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 177 2226 2227"/>
-      <Unknown index="1480" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 179 2226 2227"/>
-      <Unknown index="1481" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 181 2226 2227"/>
-      <Unknown index="1482" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 183 2226 2227"/>
-      <Unknown index="1483" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 185 2226 2227"/>
-      <Unknown index="1484" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 187 2226 2227"/>
-      <Unknown index="1485" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 765 2226 2227"/>
-      <Unknown index="1486" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 767 2226 2227"/>
-      <Unknown index="1487" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 769 2226 2227"/>
-      <Unknown index="1488" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 771 2226 2227"/>
-      <Unknown index="1489" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 773 2226 2227"/>
-      <Unknown index="1490" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 775 2226 2227"/>
-      <Unknown index="1491" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1492" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1493" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1500" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 189 2226 2227"/>
-      <Unknown index="1501" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 191 2226 2227"/>
-      <Unknown index="1502" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 193 2226 2227"/>
-      <Unknown index="1503" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 195 2226 2227"/>
-      <Unknown index="1504" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 197 2226 2227"/>
-      <Unknown index="1505" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 199 2226 2227"/>
-      <Unknown index="1506" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 777 2226 2227"/>
-      <Unknown index="1507" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 779 2226 2227"/>
-      <Unknown index="1508" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 781 2226 2227"/>
-      <Unknown index="1509" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 783 2226 2227"/>
-      <Unknown index="1510" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 785 2226 2227"/>
-      <Unknown index="1511" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 787 2226 2227"/>
-      <Unknown index="1512" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1513" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1514" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1521" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 201 2226 2227"/>
-      <Unknown index="1522" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 203 2226 2227"/>
-      <Unknown index="1523" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 205 2226 2227"/>
-      <Unknown index="1524" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 207 2226 2227"/>
-      <Unknown index="1525" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 209 2226 2227"/>
-      <Unknown index="1526" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 211 2226 2227"/>
-      <Unknown index="1527" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 789 2226 2227"/>
-      <Unknown index="1528" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 791 2226 2227"/>
-      <Unknown index="1529" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 793 2226 2227"/>
-      <Unknown index="1530" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 795 2226 2227"/>
-      <Unknown index="1531" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 797 2226 2227"/>
-      <Unknown index="1532" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 799 2226 2227"/>
-      <Unknown index="1533" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1534" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1535" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1542" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 213 2226 2227"/>
-      <Unknown index="1543" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 215 2226 2227"/>
-      <Unknown index="1544" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 217 2226 2227"/>
-      <Unknown index="1545" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 219 2226 2227"/>
-      <Unknown index="1546" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 221 2226 2227"/>
-      <Unknown index="1547" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 223 2226 2227"/>
-      <Unknown index="1548" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 801 2226 2227"/>
-      <Unknown index="1549" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 803 2226 2227"/>
-      <Unknown index="1550" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 805 2226 2227"/>
-      <Unknown index="1551" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 807 2226 2227"/>
-      <Unknown index="1552" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 809 2226 2227"/>
-      <Unknown index="1553" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 811 2226 2227"/>
-      <Unknown index="1554" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1555" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1556" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1563" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 225 2226 2227"/>
-      <Unknown index="1564" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 227 2226 2227"/>
-      <Unknown index="1565" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 229 2226 2227"/>
-      <Unknown index="1566" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 231 2226 2227"/>
-      <Unknown index="1567" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 233 2226 2227"/>
-      <Unknown index="1568" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 235 2226 2227"/>
-      <Unknown index="1569" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 813 2226 2227"/>
-      <Unknown index="1570" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 815 2226 2227"/>
-      <Unknown index="1571" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 817 2226 2227"/>
-      <Unknown index="1572" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 819 2226 2227"/>
-      <Unknown index="1573" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 821 2226 2227"/>
-      <Unknown index="1574" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 823 2226 2227"/>
-      <Unknown index="1575" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1576" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1577" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1584" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 237 2226 2227"/>
-      <Unknown index="1585" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 239 2226 2227"/>
-      <Unknown index="1586" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 241 2226 2227"/>
-      <Unknown index="1587" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 243 2226 2227"/>
-      <Unknown index="1588" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 245 2226 2227"/>
-      <Unknown index="1589" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 247 2226 2227"/>
-      <Unknown index="1590" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 825 2226 2227"/>
-      <Unknown index="1591" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 827 2226 2227"/>
-      <Unknown index="1592" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 829 2226 2227"/>
-      <Unknown index="1593" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 831 2226 2227"/>
-      <Unknown index="1594" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 833 2226 2227"/>
-      <Unknown index="1595" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 835 2226 2227"/>
-      <Unknown index="1596" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1597" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1598" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1605" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 249 2226 2227"/>
-      <Unknown index="1606" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 251 2226 2227"/>
-      <Unknown index="1607" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 253 2226 2227"/>
-      <Unknown index="1608" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 255 2226 2227"/>
-      <Unknown index="1609" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 257 2226 2227"/>
-      <Unknown index="1610" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 259 2226 2227"/>
-      <Unknown index="1611" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 837 2226 2227"/>
-      <Unknown index="1612" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 839 2226 2227"/>
-      <Unknown index="1613" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 841 2226 2227"/>
-      <Unknown index="1614" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 843 2226 2227"/>
-      <Unknown index="1615" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 845 2226 2227"/>
-      <Unknown index="1616" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 847 2226 2227"/>
-      <Unknown index="1617" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1618" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1619" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1626" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 261 2226 2227"/>
-      <Unknown index="1627" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 263 2226 2227"/>
-      <Unknown index="1628" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 265 2226 2227"/>
-      <Unknown index="1629" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 267 2226 2227"/>
-      <Unknown index="1630" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 269 2226 2227"/>
-      <Unknown index="1631" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 271 2226 2227"/>
-      <Unknown index="1632" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 849 2226 2227"/>
-      <Unknown index="1633" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 851 2226 2227"/>
-      <Unknown index="1634" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 853 2226 2227"/>
-      <Unknown index="1635" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 855 2226 2227"/>
-      <Unknown index="1636" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 857 2226 2227"/>
-      <Unknown index="1637" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 859 2226 2227"/>
-      <Unknown index="1638" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1639" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1640" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1647" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 273 2226 2227"/>
-      <Unknown index="1648" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 275 2226 2227"/>
-      <Unknown index="1649" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 277 2226 2227"/>
-      <Unknown index="1650" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 279 2226 2227"/>
-      <Unknown index="1651" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 281 2226 2227"/>
-      <Unknown index="1652" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 283 2226 2227"/>
-      <Unknown index="1653" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 861 2226 2227"/>
-      <Unknown index="1654" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 863 2226 2227"/>
-      <Unknown index="1655" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 865 2226 2227"/>
-      <Unknown index="1656" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 867 2226 2227"/>
-      <Unknown index="1657" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 869 2226 2227"/>
-      <Unknown index="1658" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 871 2226 2227"/>
-      <Unknown index="1659" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1660" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1661" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1668" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 285 2226 2227"/>
-      <Unknown index="1669" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 287 2226 2227"/>
-      <Unknown index="1670" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 289 2226 2227"/>
-      <Unknown index="1671" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 291 2226 2227"/>
-      <Unknown index="1672" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 293 2226 2227"/>
-      <Unknown index="1673" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 295 2226 2227"/>
-      <Unknown index="1674" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 873 2226 2227"/>
-      <Unknown index="1675" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 875 2226 2227"/>
-      <Unknown index="1676" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 877 2226 2227"/>
-      <Unknown index="1677" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 879 2226 2227"/>
-      <Unknown index="1678" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 881 2226 2227"/>
-      <Unknown index="1679" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 883 2226 2227"/>
-      <Unknown index="1680" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1681" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1682" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1689" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 297 2226 2227"/>
-      <Unknown index="1690" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 299 2226 2227"/>
-      <Unknown index="1691" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 301 2226 2227"/>
-      <Unknown index="1692" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 303 2226 2227"/>
-      <Unknown index="1693" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 305 2226 2227"/>
-      <Unknown index="1694" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 307 2226 2227"/>
-      <Unknown index="1695" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 885 2226 2227"/>
-      <Unknown index="1696" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 887 2226 2227"/>
-      <Unknown index="1697" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 889 2226 2227"/>
-      <Unknown index="1698" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 891 2226 2227"/>
-      <Unknown index="1699" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 893 2226 2227"/>
-      <Unknown index="1700" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 895 2226 2227"/>
-      <Unknown index="1701" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1702" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1703" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1710" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 309 2226 2227"/>
-      <Unknown index="1711" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 311 2226 2227"/>
-      <Unknown index="1712" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 313 2226 2227"/>
-      <Unknown index="1713" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 315 2226 2227"/>
-      <Unknown index="1714" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 317 2226 2227"/>
-      <Unknown index="1715" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 319 2226 2227"/>
-      <Unknown index="1716" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 897 2226 2227"/>
-      <Unknown index="1717" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 899 2226 2227"/>
-      <Unknown index="1718" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 901 2226 2227"/>
-      <Unknown index="1719" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 903 2226 2227"/>
-      <Unknown index="1720" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 905 2226 2227"/>
-      <Unknown index="1721" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 907 2226 2227"/>
-      <Unknown index="1722" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1723" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1724" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1731" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 321 2226 2227"/>
-      <Unknown index="1732" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 323 2226 2227"/>
-      <Unknown index="1733" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 325 2226 2227"/>
-      <Unknown index="1734" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 327 2226 2227"/>
-      <Unknown index="1735" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 329 2226 2227"/>
-      <Unknown index="1736" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 331 2226 2227"/>
-      <Unknown index="1737" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 909 2226 2227"/>
-      <Unknown index="1738" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 911 2226 2227"/>
-      <Unknown index="1739" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 913 2226 2227"/>
-      <Unknown index="1740" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 915 2226 2227"/>
-      <Unknown index="1741" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 917 2226 2227"/>
-      <Unknown index="1742" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 919 2226 2227"/>
-      <Unknown index="1743" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1744" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1745" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1752" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 333 2226 2227"/>
-      <Unknown index="1753" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 335 2226 2227"/>
-      <Unknown index="1754" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 337 2226 2227"/>
-      <Unknown index="1755" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 339 2226 2227"/>
-      <Unknown index="1756" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 341 2226 2227"/>
-      <Unknown index="1757" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 343 2226 2227"/>
-      <Unknown index="1758" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 921 2226 2227"/>
-      <Unknown index="1759" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 923 2226 2227"/>
-      <Unknown index="1760" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 925 2226 2227"/>
-      <Unknown index="1761" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 927 2226 2227"/>
-      <Unknown index="1762" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 929 2226 2227"/>
-      <Unknown index="1763" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 931 2226 2227"/>
-      <Unknown index="1764" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1765" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1766" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1773" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 345 2226 2227"/>
-      <Unknown index="1774" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 347 2226 2227"/>
-      <Unknown index="1775" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 349 2226 2227"/>
-      <Unknown index="1776" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 351 2226 2227"/>
-      <Unknown index="1777" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 353 2226 2227"/>
-      <Unknown index="1778" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 355 2226 2227"/>
-      <Unknown index="1779" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 933 2226 2227"/>
-      <Unknown index="1780" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 935 2226 2227"/>
-      <Unknown index="1781" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 937 2226 2227"/>
-      <Unknown index="1782" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 939 2226 2227"/>
-      <Unknown index="1783" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 941 2226 2227"/>
-      <Unknown index="1784" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 943 2226 2227"/>
-      <Unknown index="1785" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1786" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1787" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1794" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 357 2226 2227"/>
-      <Unknown index="1795" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 359 2226 2227"/>
-      <Unknown index="1796" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 361 2226 2227"/>
-      <Unknown index="1797" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 363 2226 2227"/>
-      <Unknown index="1798" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 365 2226 2227"/>
-      <Unknown index="1799" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 367 2226 2227"/>
-      <Unknown index="1800" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 945 2226 2227"/>
-      <Unknown index="1801" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 947 2226 2227"/>
-      <Unknown index="1802" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 949 2226 2227"/>
-      <Unknown index="1803" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 951 2226 2227"/>
-      <Unknown index="1804" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 953 2226 2227"/>
-      <Unknown index="1805" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 955 2226 2227"/>
-      <Unknown index="1806" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1807" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1808" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1815" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 369 2226 2227"/>
-      <Unknown index="1816" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 371 2226 2227"/>
-      <Unknown index="1817" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 373 2226 2227"/>
-      <Unknown index="1818" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 375 2226 2227"/>
-      <Unknown index="1819" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 377 2226 2227"/>
-      <Unknown index="1820" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 379 2226 2227"/>
-      <Unknown index="1821" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 957 2226 2227"/>
-      <Unknown index="1822" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 959 2226 2227"/>
-      <Unknown index="1823" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 961 2226 2227"/>
-      <Unknown index="1824" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 963 2226 2227"/>
-      <Unknown index="1825" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 965 2226 2227"/>
-      <Unknown index="1826" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 967 2226 2227"/>
-      <Unknown index="1827" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1828" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1829" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1836" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 381 2226 2227"/>
-      <Unknown index="1837" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 383 2226 2227"/>
-      <Unknown index="1838" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 385 2226 2227"/>
-      <Unknown index="1839" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 387 2226 2227"/>
-      <Unknown index="1840" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 389 2226 2227"/>
-      <Unknown index="1841" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 391 2226 2227"/>
-      <Unknown index="1842" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 969 2226 2227"/>
-      <Unknown index="1843" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 971 2226 2227"/>
-      <Unknown index="1844" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 973 2226 2227"/>
-      <Unknown index="1845" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 975 2226 2227"/>
-      <Unknown index="1846" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 977 2226 2227"/>
-      <Unknown index="1847" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 979 2226 2227"/>
-      <Unknown index="1848" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1849" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1850" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1857" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 393 2226 2227"/>
-      <Unknown index="1858" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 395 2226 2227"/>
-      <Unknown index="1859" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 397 2226 2227"/>
-      <Unknown index="1860" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 399 2226 2227"/>
-      <Unknown index="1861" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 401 2226 2227"/>
-      <Unknown index="1862" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 403 2226 2227"/>
-      <Unknown index="1863" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 981 2226 2227"/>
-      <Unknown index="1864" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 983 2226 2227"/>
-      <Unknown index="1865" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 985 2226 2227"/>
-      <Unknown index="1866" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 987 2226 2227"/>
-      <Unknown index="1867" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 989 2226 2227"/>
-      <Unknown index="1868" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 991 2226 2227"/>
-      <Unknown index="1869" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1870" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1871" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1878" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 405 2226 2227"/>
-      <Unknown index="1879" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 407 2226 2227"/>
-      <Unknown index="1880" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 409 2226 2227"/>
-      <Unknown index="1881" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 411 2226 2227"/>
-      <Unknown index="1882" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 413 2226 2227"/>
-      <Unknown index="1883" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 415 2226 2227"/>
-      <Unknown index="1884" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 993 2226 2227"/>
-      <Unknown index="1885" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 995 2226 2227"/>
-      <Unknown index="1886" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 997 2226 2227"/>
-      <Unknown index="1887" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 999 2226 2227"/>
-      <Unknown index="1888" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1001 2226 2227"/>
-      <Unknown index="1889" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1003 2226 2227"/>
-      <Unknown index="1890" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1891" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1892" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1899" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 417 2226 2227"/>
-      <Unknown index="1900" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 419 2226 2227"/>
-      <Unknown index="1901" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 421 2226 2227"/>
-      <Unknown index="1902" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 423 2226 2227"/>
-      <Unknown index="1903" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 425 2226 2227"/>
-      <Unknown index="1904" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 427 2226 2227"/>
-      <Unknown index="1905" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1005 2226 2227"/>
-      <Unknown index="1906" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1007 2226 2227"/>
-      <Unknown index="1907" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1009 2226 2227"/>
-      <Unknown index="1908" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1011 2226 2227"/>
-      <Unknown index="1909" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1013 2226 2227"/>
-      <Unknown index="1910" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1015 2226 2227"/>
-      <Unknown index="1911" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1912" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1913" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1920" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 429 2226 2227"/>
-      <Unknown index="1921" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 431 2226 2227"/>
-      <Unknown index="1922" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 433 2226 2227"/>
-      <Unknown index="1923" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 435 2226 2227"/>
-      <Unknown index="1924" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 437 2226 2227"/>
-      <Unknown index="1925" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 439 2226 2227"/>
-      <Unknown index="1926" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1017 2226 2227"/>
-      <Unknown index="1927" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1019 2226 2227"/>
-      <Unknown index="1928" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1021 2226 2227"/>
-      <Unknown index="1929" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1023 2226 2227"/>
-      <Unknown index="1930" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1025 2226 2227"/>
-      <Unknown index="1931" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1027 2226 2227"/>
-      <Unknown index="1932" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1933" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1934" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1941" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 441 2226 2227"/>
-      <Unknown index="1942" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 443 2226 2227"/>
-      <Unknown index="1943" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 445 2226 2227"/>
-      <Unknown index="1944" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 447 2226 2227"/>
-      <Unknown index="1945" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 449 2226 2227"/>
-      <Unknown index="1946" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 451 2226 2227"/>
-      <Unknown index="1947" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1029 2226 2227"/>
-      <Unknown index="1948" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1031 2226 2227"/>
-      <Unknown index="1949" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1033 2226 2227"/>
-      <Unknown index="1950" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1035 2226 2227"/>
-      <Unknown index="1951" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1037 2226 2227"/>
-      <Unknown index="1952" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1039 2226 2227"/>
-      <Unknown index="1953" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1954" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1955" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1962" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 453 2226 2227"/>
-      <Unknown index="1963" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 455 2226 2227"/>
-      <Unknown index="1964" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 457 2226 2227"/>
-      <Unknown index="1965" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 459 2226 2227"/>
-      <Unknown index="1966" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 461 2226 2227"/>
-      <Unknown index="1967" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 463 2226 2227"/>
-      <Unknown index="1968" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1041 2226 2227"/>
-      <Unknown index="1969" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1043 2226 2227"/>
-      <Unknown index="1970" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1045 2226 2227"/>
-      <Unknown index="1971" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1047 2226 2227"/>
-      <Unknown index="1972" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1049 2226 2227"/>
-      <Unknown index="1973" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1051 2226 2227"/>
-      <Unknown index="1974" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1975" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1976" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1983" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 465 2226 2227"/>
-      <Unknown index="1984" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 467 2226 2227"/>
-      <Unknown index="1985" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 469 2226 2227"/>
-      <Unknown index="1986" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 471 2226 2227"/>
-      <Unknown index="1987" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 473 2226 2227"/>
-      <Unknown index="1988" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 475 2226 2227"/>
-      <Unknown index="1989" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1053 2226 2227"/>
-      <Unknown index="1990" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1055 2226 2227"/>
-      <Unknown index="1991" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1057 2226 2227"/>
-      <Unknown index="1992" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1059 2226 2227"/>
-      <Unknown index="1993" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1061 2226 2227"/>
-      <Unknown index="1994" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1063 2226 2227"/>
-      <Unknown index="1995" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1996" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="1997" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2004" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 477 2226 2227"/>
-      <Unknown index="2005" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 479 2226 2227"/>
-      <Unknown index="2006" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 481 2226 2227"/>
-      <Unknown index="2007" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 483 2226 2227"/>
-      <Unknown index="2008" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 485 2226 2227"/>
-      <Unknown index="2009" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 487 2226 2227"/>
-      <Unknown index="2010" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1065 2226 2227"/>
-      <Unknown index="2011" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1067 2226 2227"/>
-      <Unknown index="2012" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1069 2226 2227"/>
-      <Unknown index="2013" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1071 2226 2227"/>
-      <Unknown index="2014" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1073 2226 2227"/>
-      <Unknown index="2015" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1075 2226 2227"/>
-      <Unknown index="2016" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2017" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2018" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2025" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 489 2226 2227"/>
-      <Unknown index="2026" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 491 2226 2227"/>
-      <Unknown index="2027" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 493 2226 2227"/>
-      <Unknown index="2028" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 495 2226 2227"/>
-      <Unknown index="2029" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 497 2226 2227"/>
-      <Unknown index="2030" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 499 2226 2227"/>
-      <Unknown index="2031" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1077 2226 2227"/>
-      <Unknown index="2032" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1079 2226 2227"/>
-      <Unknown index="2033" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1081 2226 2227"/>
-      <Unknown index="2034" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1083 2226 2227"/>
-      <Unknown index="2035" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1085 2226 2227"/>
-      <Unknown index="2036" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1087 2226 2227"/>
-      <Unknown index="2037" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2038" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2039" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2046" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 501 2226 2227"/>
-      <Unknown index="2047" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 503 2226 2227"/>
-      <Unknown index="2048" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 505 2226 2227"/>
-      <Unknown index="2049" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 507 2226 2227"/>
-      <Unknown index="2050" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 509 2226 2227"/>
-      <Unknown index="2051" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 511 2226 2227"/>
-      <Unknown index="2052" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1089 2226 2227"/>
-      <Unknown index="2053" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1091 2226 2227"/>
-      <Unknown index="2054" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1093 2226 2227"/>
-      <Unknown index="2055" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1095 2226 2227"/>
-      <Unknown index="2056" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1097 2226 2227"/>
-      <Unknown index="2057" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1099 2226 2227"/>
-      <Unknown index="2058" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2059" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2060" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2067" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 513 2226 2227"/>
-      <Unknown index="2068" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 515 2226 2227"/>
-      <Unknown index="2069" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 517 2226 2227"/>
-      <Unknown index="2070" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 519 2226 2227"/>
-      <Unknown index="2071" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 521 2226 2227"/>
-      <Unknown index="2072" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 523 2226 2227"/>
-      <Unknown index="2073" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1101 2226 2227"/>
-      <Unknown index="2074" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1103 2226 2227"/>
-      <Unknown index="2075" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1105 2226 2227"/>
-      <Unknown index="2076" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1107 2226 2227"/>
-      <Unknown index="2077" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1109 2226 2227"/>
-      <Unknown index="2078" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1111 2226 2227"/>
-      <Unknown index="2079" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2080" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2081" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2088" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 525 2226 2227"/>
-      <Unknown index="2089" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 527 2226 2227"/>
-      <Unknown index="2090" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 529 2226 2227"/>
-      <Unknown index="2091" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 531 2226 2227"/>
-      <Unknown index="2092" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 533 2226 2227"/>
-      <Unknown index="2093" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 535 2226 2227"/>
-      <Unknown index="2094" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1113 2226 2227"/>
-      <Unknown index="2095" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1115 2226 2227"/>
-      <Unknown index="2096" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1117 2226 2227"/>
-      <Unknown index="2097" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1119 2226 2227"/>
-      <Unknown index="2098" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1121 2226 2227"/>
-      <Unknown index="2099" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1123 2226 2227"/>
-      <Unknown index="2100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 537 2226 2227"/>
-      <Unknown index="2110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 539 2226 2227"/>
-      <Unknown index="2111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 541 2226 2227"/>
-      <Unknown index="2112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 543 2226 2227"/>
-      <Unknown index="2113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 545 2226 2227"/>
-      <Unknown index="2114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 547 2226 2227"/>
-      <Unknown index="2115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1125 2226 2227"/>
-      <Unknown index="2116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1127 2226 2227"/>
-      <Unknown index="2117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1129 2226 2227"/>
-      <Unknown index="2118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1131 2226 2227"/>
-      <Unknown index="2119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1133 2226 2227"/>
-      <Unknown index="2120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1135 2226 2227"/>
-      <Unknown index="2121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 549 2226 2227"/>
-      <Unknown index="2131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 551 2226 2227"/>
-      <Unknown index="2132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 553 2226 2227"/>
-      <Unknown index="2133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 555 2226 2227"/>
-      <Unknown index="2134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 557 2226 2227"/>
-      <Unknown index="2135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 559 2226 2227"/>
-      <Unknown index="2136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1137 2226 2227"/>
-      <Unknown index="2137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1139 2226 2227"/>
-      <Unknown index="2138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1141 2226 2227"/>
-      <Unknown index="2139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1143 2226 2227"/>
-      <Unknown index="2140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1145 2226 2227"/>
-      <Unknown index="2141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1147 2226 2227"/>
-      <Unknown index="2142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2151" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 561 2226 2227"/>
-      <Unknown index="2152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 563 2226 2227"/>
-      <Unknown index="2153" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 565 2226 2227"/>
-      <Unknown index="2154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 567 2226 2227"/>
-      <Unknown index="2155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 569 2226 2227"/>
-      <Unknown index="2156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 571 2226 2227"/>
-      <Unknown index="2157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1149 2226 2227"/>
-      <Unknown index="2158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1151 2226 2227"/>
-      <Unknown index="2159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1153 2226 2227"/>
-      <Unknown index="2160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1155 2226 2227"/>
-      <Unknown index="2161" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1157 2226 2227"/>
-      <Unknown index="2162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1159 2226 2227"/>
-      <Unknown index="2163" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2165" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 573 2226 2227"/>
-      <Unknown index="2173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 575 2226 2227"/>
-      <Unknown index="2174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 577 2226 2227"/>
-      <Unknown index="2175" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 579 2226 2227"/>
-      <Unknown index="2176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 581 2226 2227"/>
-      <Unknown index="2177" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 583 2226 2227"/>
-      <Unknown index="2178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1161 2226 2227"/>
-      <Unknown index="2179" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1163 2226 2227"/>
-      <Unknown index="2180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1165 2226 2227"/>
-      <Unknown index="2181" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1167 2226 2227"/>
-      <Unknown index="2182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1169 2226 2227"/>
-      <Unknown index="2183" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1171 2226 2227"/>
-      <Unknown index="2184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2185" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2193" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 585 2226 2227"/>
-      <Unknown index="2194" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 587 2226 2227"/>
-      <Unknown index="2195" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 589 2226 2227"/>
-      <Unknown index="2196" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 591 2226 2227"/>
-      <Unknown index="2197" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 593 2226 2227"/>
-      <Unknown index="2198" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 595 2226 2227"/>
-      <Unknown index="2199" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1173 2226 2227"/>
-      <Unknown index="2200" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1175 2226 2227"/>
-      <Unknown index="2201" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1177 2226 2227"/>
-      <Unknown index="2202" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1179 2226 2227"/>
-      <Unknown index="2203" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1181 2226 2227"/>
-      <Unknown index="2204" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1183 2226 2227"/>
-      <Unknown index="2205" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2206" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2207" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227"/>
-      <Unknown index="2214" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 597 2226 2227"/>
-      <Unknown index="2215" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 599 2226 2227"/>
-      <Unknown index="2216" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 601 2226 2227"/>
-      <Unknown index="2217" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 603 2226 2227"/>
-      <Unknown index="2218" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 605 2226 2227"/>
-      <Unknown index="2219" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 607 2226 2227"/>
-      <Unknown index="2220" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1185 2226 2227"/>
-      <Unknown index="2221" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1187 2226 2227"/>
-      <Unknown index="2222" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1189 2226 2227"/>
-      <Unknown index="2223" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1191 2226 2227"/>
-      <Unknown index="2224" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1193 2226 2227"/>
-      <Unknown index="2225" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1195 2226 2227"/>
+      <Unknown index="22" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 609 2226 2227 2228"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 611 2226 2227 2228"/>
+      <Unknown index="26" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 613 2226 2227 2228"/>
+      <Unknown index="28" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 615 2226 2227 2228"/>
+      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 617 2226 2227 2228"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 619 2226 2227 2228"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 621 2226 2227 2228"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 623 2226 2227 2228"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 625 2226 2227 2228"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 627 2226 2227 2228"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 629 2226 2227 2228"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 631 2226 2227 2228"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 633 2226 2227 2228"/>
+      <Unknown index="48" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 635 2226 2227 2228"/>
+      <Unknown index="50" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 637 2226 2227 2228"/>
+      <Unknown index="52" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 639 2226 2227 2228"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 641 2226 2227 2228"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 643 2226 2227 2228"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 645 2226 2227 2228"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 647 2226 2227 2228"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 649 2226 2227 2228"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 651 2226 2227 2228"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 653 2226 2227 2228"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 655 2226 2227 2228"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 657 2226 2227 2228"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 659 2226 2227 2228"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 661 2226 2227 2228"/>
+      <Unknown index="76" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 663 2226 2227 2228"/>
+      <Unknown index="78" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 665 2226 2227 2228"/>
+      <Unknown index="80" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 667 2226 2227 2228"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 669 2226 2227 2228"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 671 2226 2227 2228"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 673 2226 2227 2228"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 675 2226 2227 2228"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 677 2226 2227 2228"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 679 2226 2227 2228"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 681 2226 2227 2228"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 683 2226 2227 2228"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 685 2226 2227 2228"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 687 2226 2227 2228"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 689 2226 2227 2228"/>
+      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 691 2226 2227 2228"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 693 2226 2227 2228"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 695 2226 2227 2228"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 697 2226 2227 2228"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 699 2226 2227 2228"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 701 2226 2227 2228"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 703 2226 2227 2228"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 705 2226 2227 2228"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 707 2226 2227 2228"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 709 2226 2227 2228"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 711 2226 2227 2228"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 713 2226 2227 2228"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 715 2226 2227 2228"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 717 2226 2227 2228"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 719 2226 2227 2228"/>
+      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 721 2226 2227 2228"/>
+      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 723 2226 2227 2228"/>
+      <Unknown index="138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 725 2226 2227 2228"/>
+      <Unknown index="140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 727 2226 2227 2228"/>
+      <Unknown index="142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 729 2226 2227 2228"/>
+      <Unknown index="144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 731 2226 2227 2228"/>
+      <Unknown index="146" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 733 2226 2227 2228"/>
+      <Unknown index="148" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 735 2226 2227 2228"/>
+      <Unknown index="150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 737 2226 2227 2228"/>
+      <Unknown index="152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 739 2226 2227 2228"/>
+      <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 741 2226 2227 2228"/>
+      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 743 2226 2227 2228"/>
+      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 745 2226 2227 2228"/>
+      <Unknown index="160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 747 2226 2227 2228"/>
+      <Unknown index="162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 749 2226 2227 2228"/>
+      <Unknown index="164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 751 2226 2227 2228"/>
+      <Unknown index="166" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 753 2226 2227 2228"/>
+      <Unknown index="168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 755 2226 2227 2228"/>
+      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 757 2226 2227 2228"/>
+      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 759 2226 2227 2228"/>
+      <Unknown index="174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 761 2226 2227 2228"/>
+      <Unknown index="176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 763 2226 2227 2228"/>
+      <Unknown index="178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 765 2226 2227 2228"/>
+      <Unknown index="180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 767 2226 2227 2228"/>
+      <Unknown index="182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 769 2226 2227 2228"/>
+      <Unknown index="184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 771 2226 2227 2228"/>
+      <Unknown index="186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 773 2226 2227 2228"/>
+      <Unknown index="188" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 775 2226 2227 2228"/>
+      <Unknown index="190" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 777 2226 2227 2228"/>
+      <Unknown index="192" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 779 2226 2227 2228"/>
+      <Unknown index="194" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 781 2226 2227 2228"/>
+      <Unknown index="196" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 783 2226 2227 2228"/>
+      <Unknown index="198" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 785 2226 2227 2228"/>
+      <Unknown index="200" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 787 2226 2227 2228"/>
+      <Unknown index="202" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 789 2226 2227 2228"/>
+      <Unknown index="204" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 791 2226 2227 2228"/>
+      <Unknown index="206" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 793 2226 2227 2228"/>
+      <Unknown index="208" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 795 2226 2227 2228"/>
+      <Unknown index="210" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 797 2226 2227 2228"/>
+      <Unknown index="212" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 799 2226 2227 2228"/>
+      <Unknown index="214" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 801 2226 2227 2228"/>
+      <Unknown index="216" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 803 2226 2227 2228"/>
+      <Unknown index="218" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 805 2226 2227 2228"/>
+      <Unknown index="220" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 807 2226 2227 2228"/>
+      <Unknown index="222" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 809 2226 2227 2228"/>
+      <Unknown index="224" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 811 2226 2227 2228"/>
+      <Unknown index="226" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 813 2226 2227 2228"/>
+      <Unknown index="228" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 815 2226 2227 2228"/>
+      <Unknown index="230" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 817 2226 2227 2228"/>
+      <Unknown index="232" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 819 2226 2227 2228"/>
+      <Unknown index="234" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 821 2226 2227 2228"/>
+      <Unknown index="236" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 823 2226 2227 2228"/>
+      <Unknown index="238" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 825 2226 2227 2228"/>
+      <Unknown index="240" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 827 2226 2227 2228"/>
+      <Unknown index="242" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 829 2226 2227 2228"/>
+      <Unknown index="244" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 831 2226 2227 2228"/>
+      <Unknown index="246" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 833 2226 2227 2228"/>
+      <Unknown index="248" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 835 2226 2227 2228"/>
+      <Unknown index="250" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 837 2226 2227 2228"/>
+      <Unknown index="252" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 839 2226 2227 2228"/>
+      <Unknown index="254" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 841 2226 2227 2228"/>
+      <Unknown index="256" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 843 2226 2227 2228"/>
+      <Unknown index="258" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 845 2226 2227 2228"/>
+      <Unknown index="260" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 847 2226 2227 2228"/>
+      <Unknown index="262" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 849 2226 2227 2228"/>
+      <Unknown index="264" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 851 2226 2227 2228"/>
+      <Unknown index="266" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 853 2226 2227 2228"/>
+      <Unknown index="268" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 855 2226 2227 2228"/>
+      <Unknown index="270" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 857 2226 2227 2228"/>
+      <Unknown index="272" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 859 2226 2227 2228"/>
+      <Unknown index="274" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 861 2226 2227 2228"/>
+      <Unknown index="276" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 863 2226 2227 2228"/>
+      <Unknown index="278" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 865 2226 2227 2228"/>
+      <Unknown index="280" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 867 2226 2227 2228"/>
+      <Unknown index="282" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 869 2226 2227 2228"/>
+      <Unknown index="284" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 871 2226 2227 2228"/>
+      <Unknown index="286" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 873 2226 2227 2228"/>
+      <Unknown index="288" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 875 2226 2227 2228"/>
+      <Unknown index="290" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 877 2226 2227 2228"/>
+      <Unknown index="292" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 879 2226 2227 2228"/>
+      <Unknown index="294" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 881 2226 2227 2228"/>
+      <Unknown index="296" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 883 2226 2227 2228"/>
+      <Unknown index="298" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 885 2226 2227 2228"/>
+      <Unknown index="300" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 887 2226 2227 2228"/>
+      <Unknown index="302" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 889 2226 2227 2228"/>
+      <Unknown index="304" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 891 2226 2227 2228"/>
+      <Unknown index="306" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 893 2226 2227 2228"/>
+      <Unknown index="308" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 895 2226 2227 2228"/>
+      <Unknown index="310" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 897 2226 2227 2228"/>
+      <Unknown index="312" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 899 2226 2227 2228"/>
+      <Unknown index="314" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 901 2226 2227 2228"/>
+      <Unknown index="316" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 903 2226 2227 2228"/>
+      <Unknown index="318" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 905 2226 2227 2228"/>
+      <Unknown index="320" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 907 2226 2227 2228"/>
+      <Unknown index="322" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 909 2226 2227 2228"/>
+      <Unknown index="324" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 911 2226 2227 2228"/>
+      <Unknown index="326" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 913 2226 2227 2228"/>
+      <Unknown index="328" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 915 2226 2227 2228"/>
+      <Unknown index="330" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 917 2226 2227 2228"/>
+      <Unknown index="332" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 919 2226 2227 2228"/>
+      <Unknown index="334" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 921 2226 2227 2228"/>
+      <Unknown index="336" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 923 2226 2227 2228"/>
+      <Unknown index="338" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 925 2226 2227 2228"/>
+      <Unknown index="340" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 927 2226 2227 2228"/>
+      <Unknown index="342" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 929 2226 2227 2228"/>
+      <Unknown index="344" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 931 2226 2227 2228"/>
+      <Unknown index="346" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 933 2226 2227 2228"/>
+      <Unknown index="348" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 935 2226 2227 2228"/>
+      <Unknown index="350" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 937 2226 2227 2228"/>
+      <Unknown index="352" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 939 2226 2227 2228"/>
+      <Unknown index="354" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 941 2226 2227 2228"/>
+      <Unknown index="356" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 943 2226 2227 2228"/>
+      <Unknown index="358" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 945 2226 2227 2228"/>
+      <Unknown index="360" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 947 2226 2227 2228"/>
+      <Unknown index="362" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 949 2226 2227 2228"/>
+      <Unknown index="364" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 951 2226 2227 2228"/>
+      <Unknown index="366" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 953 2226 2227 2228"/>
+      <Unknown index="368" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 955 2226 2227 2228"/>
+      <Unknown index="370" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 957 2226 2227 2228"/>
+      <Unknown index="372" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 959 2226 2227 2228"/>
+      <Unknown index="374" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 961 2226 2227 2228"/>
+      <Unknown index="376" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 963 2226 2227 2228"/>
+      <Unknown index="378" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 965 2226 2227 2228"/>
+      <Unknown index="380" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 967 2226 2227 2228"/>
+      <Unknown index="382" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 969 2226 2227 2228"/>
+      <Unknown index="384" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 971 2226 2227 2228"/>
+      <Unknown index="386" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 973 2226 2227 2228"/>
+      <Unknown index="388" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 975 2226 2227 2228"/>
+      <Unknown index="390" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 977 2226 2227 2228"/>
+      <Unknown index="392" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 979 2226 2227 2228"/>
+      <Unknown index="394" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 981 2226 2227 2228"/>
+      <Unknown index="396" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 983 2226 2227 2228"/>
+      <Unknown index="398" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 985 2226 2227 2228"/>
+      <Unknown index="400" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 987 2226 2227 2228"/>
+      <Unknown index="402" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 989 2226 2227 2228"/>
+      <Unknown index="404" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 991 2226 2227 2228"/>
+      <Unknown index="406" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 993 2226 2227 2228"/>
+      <Unknown index="408" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 995 2226 2227 2228"/>
+      <Unknown index="410" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 997 2226 2227 2228"/>
+      <Unknown index="412" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 999 2226 2227 2228"/>
+      <Unknown index="414" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1001 2226 2227 2228"/>
+      <Unknown index="416" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1003 2226 2227 2228"/>
+      <Unknown index="418" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1005 2226 2227 2228"/>
+      <Unknown index="420" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1007 2226 2227 2228"/>
+      <Unknown index="422" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1009 2226 2227 2228"/>
+      <Unknown index="424" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1011 2226 2227 2228"/>
+      <Unknown index="426" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1013 2226 2227 2228"/>
+      <Unknown index="428" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1015 2226 2227 2228"/>
+      <Unknown index="430" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1017 2226 2227 2228"/>
+      <Unknown index="432" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1019 2226 2227 2228"/>
+      <Unknown index="434" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1021 2226 2227 2228"/>
+      <Unknown index="436" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1023 2226 2227 2228"/>
+      <Unknown index="438" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1025 2226 2227 2228"/>
+      <Unknown index="440" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1027 2226 2227 2228"/>
+      <Unknown index="442" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1029 2226 2227 2228"/>
+      <Unknown index="444" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1031 2226 2227 2228"/>
+      <Unknown index="446" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1033 2226 2227 2228"/>
+      <Unknown index="448" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1035 2226 2227 2228"/>
+      <Unknown index="450" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1037 2226 2227 2228"/>
+      <Unknown index="452" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1039 2226 2227 2228"/>
+      <Unknown index="454" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1041 2226 2227 2228"/>
+      <Unknown index="456" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1043 2226 2227 2228"/>
+      <Unknown index="458" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1045 2226 2227 2228"/>
+      <Unknown index="460" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1047 2226 2227 2228"/>
+      <Unknown index="462" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1049 2226 2227 2228"/>
+      <Unknown index="464" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1051 2226 2227 2228"/>
+      <Unknown index="466" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1053 2226 2227 2228"/>
+      <Unknown index="468" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1055 2226 2227 2228"/>
+      <Unknown index="470" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1057 2226 2227 2228"/>
+      <Unknown index="472" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1059 2226 2227 2228"/>
+      <Unknown index="474" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1061 2226 2227 2228"/>
+      <Unknown index="476" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1063 2226 2227 2228"/>
+      <Unknown index="478" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1065 2226 2227 2228"/>
+      <Unknown index="480" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1067 2226 2227 2228"/>
+      <Unknown index="482" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1069 2226 2227 2228"/>
+      <Unknown index="484" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1071 2226 2227 2228"/>
+      <Unknown index="486" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1073 2226 2227 2228"/>
+      <Unknown index="488" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1075 2226 2227 2228"/>
+      <Unknown index="490" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1077 2226 2227 2228"/>
+      <Unknown index="492" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1079 2226 2227 2228"/>
+      <Unknown index="494" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1081 2226 2227 2228"/>
+      <Unknown index="496" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1083 2226 2227 2228"/>
+      <Unknown index="498" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1085 2226 2227 2228"/>
+      <Unknown index="500" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1087 2226 2227 2228"/>
+      <Unknown index="502" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1089 2226 2227 2228"/>
+      <Unknown index="504" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1091 2226 2227 2228"/>
+      <Unknown index="506" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1093 2226 2227 2228"/>
+      <Unknown index="508" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1095 2226 2227 2228"/>
+      <Unknown index="510" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1097 2226 2227 2228"/>
+      <Unknown index="512" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1099 2226 2227 2228"/>
+      <Unknown index="514" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1101 2226 2227 2228"/>
+      <Unknown index="516" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1103 2226 2227 2228"/>
+      <Unknown index="518" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1105 2226 2227 2228"/>
+      <Unknown index="520" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1107 2226 2227 2228"/>
+      <Unknown index="522" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1109 2226 2227 2228"/>
+      <Unknown index="524" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1111 2226 2227 2228"/>
+      <Unknown index="526" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1113 2226 2227 2228"/>
+      <Unknown index="528" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1115 2226 2227 2228"/>
+      <Unknown index="530" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1117 2226 2227 2228"/>
+      <Unknown index="532" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1119 2226 2227 2228"/>
+      <Unknown index="534" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1121 2226 2227 2228"/>
+      <Unknown index="536" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1123 2226 2227 2228"/>
+      <Unknown index="538" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1125 2226 2227 2228"/>
+      <Unknown index="540" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1127 2226 2227 2228"/>
+      <Unknown index="542" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1129 2226 2227 2228"/>
+      <Unknown index="544" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1131 2226 2227 2228"/>
+      <Unknown index="546" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1133 2226 2227 2228"/>
+      <Unknown index="548" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1135 2226 2227 2228"/>
+      <Unknown index="550" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1137 2226 2227 2228"/>
+      <Unknown index="552" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1139 2226 2227 2228"/>
+      <Unknown index="554" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1141 2226 2227 2228"/>
+      <Unknown index="556" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1143 2226 2227 2228"/>
+      <Unknown index="558" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1145 2226 2227 2228"/>
+      <Unknown index="560" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1147 2226 2227 2228"/>
+      <Unknown index="562" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1149 2226 2227 2228"/>
+      <Unknown index="564" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1151 2226 2227 2228"/>
+      <Unknown index="566" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1153 2226 2227 2228"/>
+      <Unknown index="568" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1155 2226 2227 2228"/>
+      <Unknown index="570" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1157 2226 2227 2228"/>
+      <Unknown index="572" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1159 2226 2227 2228"/>
+      <Unknown index="574" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1161 2226 2227 2228"/>
+      <Unknown index="576" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1163 2226 2227 2228"/>
+      <Unknown index="578" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1165 2226 2227 2228"/>
+      <Unknown index="580" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1167 2226 2227 2228"/>
+      <Unknown index="582" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1169 2226 2227 2228"/>
+      <Unknown index="584" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1171 2226 2227 2228"/>
+      <Unknown index="586" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1173 2226 2227 2228"/>
+      <Unknown index="588" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1175 2226 2227 2228"/>
+      <Unknown index="590" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1177 2226 2227 2228"/>
+      <Unknown index="592" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1179 2226 2227 2228"/>
+      <Unknown index="594" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1181 2226 2227 2228"/>
+      <Unknown index="596" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1183 2226 2227 2228"/>
+      <Unknown index="598" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1185 2226 2227 2228"/>
+      <Unknown index="600" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1187 2226 2227 2228"/>
+      <Unknown index="602" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1189 2226 2227 2228"/>
+      <Unknown index="604" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1191 2226 2227 2228"/>
+      <Unknown index="606" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1193 2226 2227 2228"/>
+      <Unknown index="608" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1195 2226 2227 2228"/>
+      <Unknown index="610" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 1200 1201 1202 1203 1204 1205 2226 2227 2228"/>
+      <Unknown index="612" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 1200 1201 1202 1203 1204 1205 2226 2227 2228"/>
+      <Unknown index="614" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 1200 1201 1202 1203 1204 1205 2226 2227 2228"/>
+      <Unknown index="616" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 1200 1201 1202 1203 1204 1205 2226 2227 2228"/>
+      <Unknown index="618" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 1200 1201 1202 1203 1204 1205 2226 2227 2228"/>
+      <Unknown index="620" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 1200 1201 1202 1203 1204 1205 2226 2227 2228"/>
+      <Unknown index="622" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 45 47 49 51 53 55 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 1221 1222 1223 1224 1225 1226 2226 2227 2228"/>
+      <Unknown index="624" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 45 47 49 51 53 55 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 1221 1222 1223 1224 1225 1226 2226 2227 2228"/>
+      <Unknown index="626" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 45 47 49 51 53 55 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 1221 1222 1223 1224 1225 1226 2226 2227 2228"/>
+      <Unknown index="628" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 45 47 49 51 53 55 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 1221 1222 1223 1224 1225 1226 2226 2227 2228"/>
+      <Unknown index="630" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 45 47 49 51 53 55 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 1221 1222 1223 1224 1225 1226 2226 2227 2228"/>
+      <Unknown index="632" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 23 25 27 29 31 33 35 37 39 41 43 45 47 49 51 53 55 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 1221 1222 1223 1224 1225 1226 2226 2227 2228"/>
+      <Unknown index="634" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 33 35 37 39 41 43 45 47 49 51 53 55 57 59 61 63 65 67 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 1242 1243 1244 1245 1246 1247 2226 2227 2228"/>
+      <Unknown index="636" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 33 35 37 39 41 43 45 47 49 51 53 55 57 59 61 63 65 67 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 1242 1243 1244 1245 1246 1247 2226 2227 2228"/>
+      <Unknown index="638" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 33 35 37 39 41 43 45 47 49 51 53 55 57 59 61 63 65 67 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 1242 1243 1244 1245 1246 1247 2226 2227 2228"/>
+      <Unknown index="640" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 33 35 37 39 41 43 45 47 49 51 53 55 57 59 61 63 65 67 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 1242 1243 1244 1245 1246 1247 2226 2227 2228"/>
+      <Unknown index="642" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 33 35 37 39 41 43 45 47 49 51 53 55 57 59 61 63 65 67 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 1242 1243 1244 1245 1246 1247 2226 2227 2228"/>
+      <Unknown index="644" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 33 35 37 39 41 43 45 47 49 51 53 55 57 59 61 63 65 67 609 611 613 615 617 619 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 1242 1243 1244 1245 1246 1247 2226 2227 2228"/>
+      <Unknown index="646" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 45 47 49 51 53 55 57 59 61 63 65 67 69 71 73 75 77 79 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 1263 1264 1265 1266 1267 1268 2226 2227 2228"/>
+      <Unknown index="648" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 45 47 49 51 53 55 57 59 61 63 65 67 69 71 73 75 77 79 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 1263 1264 1265 1266 1267 1268 2226 2227 2228"/>
+      <Unknown index="650" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 45 47 49 51 53 55 57 59 61 63 65 67 69 71 73 75 77 79 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 1263 1264 1265 1266 1267 1268 2226 2227 2228"/>
+      <Unknown index="652" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 45 47 49 51 53 55 57 59 61 63 65 67 69 71 73 75 77 79 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 1263 1264 1265 1266 1267 1268 2226 2227 2228"/>
+      <Unknown index="654" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 45 47 49 51 53 55 57 59 61 63 65 67 69 71 73 75 77 79 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 1263 1264 1265 1266 1267 1268 2226 2227 2228"/>
+      <Unknown index="656" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 45 47 49 51 53 55 57 59 61 63 65 67 69 71 73 75 77 79 621 623 625 627 629 631 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 1263 1264 1265 1266 1267 1268 2226 2227 2228"/>
+      <Unknown index="658" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 57 59 61 63 65 67 69 71 73 75 77 79 81 83 85 87 89 91 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 1284 1285 1286 1287 1288 1289 2226 2227 2228"/>
+      <Unknown index="660" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 57 59 61 63 65 67 69 71 73 75 77 79 81 83 85 87 89 91 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 1284 1285 1286 1287 1288 1289 2226 2227 2228"/>
+      <Unknown index="662" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 57 59 61 63 65 67 69 71 73 75 77 79 81 83 85 87 89 91 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 1284 1285 1286 1287 1288 1289 2226 2227 2228"/>
+      <Unknown index="664" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 57 59 61 63 65 67 69 71 73 75 77 79 81 83 85 87 89 91 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 1284 1285 1286 1287 1288 1289 2226 2227 2228"/>
+      <Unknown index="666" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 57 59 61 63 65 67 69 71 73 75 77 79 81 83 85 87 89 91 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 1284 1285 1286 1287 1288 1289 2226 2227 2228"/>
+      <Unknown index="668" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 57 59 61 63 65 67 69 71 73 75 77 79 81 83 85 87 89 91 633 635 637 639 641 643 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 1284 1285 1286 1287 1288 1289 2226 2227 2228"/>
+      <Unknown index="670" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 69 71 73 75 77 79 81 83 85 87 89 91 93 95 97 99 101 103 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 1305 1306 1307 1308 1309 1310 2226 2227 2228"/>
+      <Unknown index="672" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 69 71 73 75 77 79 81 83 85 87 89 91 93 95 97 99 101 103 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 1305 1306 1307 1308 1309 1310 2226 2227 2228"/>
+      <Unknown index="674" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 69 71 73 75 77 79 81 83 85 87 89 91 93 95 97 99 101 103 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 1305 1306 1307 1308 1309 1310 2226 2227 2228"/>
+      <Unknown index="676" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 69 71 73 75 77 79 81 83 85 87 89 91 93 95 97 99 101 103 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 1305 1306 1307 1308 1309 1310 2226 2227 2228"/>
+      <Unknown index="678" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 69 71 73 75 77 79 81 83 85 87 89 91 93 95 97 99 101 103 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 1305 1306 1307 1308 1309 1310 2226 2227 2228"/>
+      <Unknown index="680" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 69 71 73 75 77 79 81 83 85 87 89 91 93 95 97 99 101 103 645 647 649 651 653 655 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 1305 1306 1307 1308 1309 1310 2226 2227 2228"/>
+      <Unknown index="682" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 81 83 85 87 89 91 93 95 97 99 101 103 105 107 109 111 113 115 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 1326 1327 1328 1329 1330 1331 2226 2227 2228"/>
+      <Unknown index="684" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 81 83 85 87 89 91 93 95 97 99 101 103 105 107 109 111 113 115 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 1326 1327 1328 1329 1330 1331 2226 2227 2228"/>
+      <Unknown index="686" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 81 83 85 87 89 91 93 95 97 99 101 103 105 107 109 111 113 115 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 1326 1327 1328 1329 1330 1331 2226 2227 2228"/>
+      <Unknown index="688" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 81 83 85 87 89 91 93 95 97 99 101 103 105 107 109 111 113 115 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 1326 1327 1328 1329 1330 1331 2226 2227 2228"/>
+      <Unknown index="690" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 81 83 85 87 89 91 93 95 97 99 101 103 105 107 109 111 113 115 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 1326 1327 1328 1329 1330 1331 2226 2227 2228"/>
+      <Unknown index="692" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 81 83 85 87 89 91 93 95 97 99 101 103 105 107 109 111 113 115 657 659 661 663 665 667 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 1326 1327 1328 1329 1330 1331 2226 2227 2228"/>
+      <Unknown index="694" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 93 95 97 99 101 103 105 107 109 111 113 115 117 119 121 123 125 127 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 1347 1348 1349 1350 1351 1352 2226 2227 2228"/>
+      <Unknown index="696" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 93 95 97 99 101 103 105 107 109 111 113 115 117 119 121 123 125 127 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 1347 1348 1349 1350 1351 1352 2226 2227 2228"/>
+      <Unknown index="698" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 93 95 97 99 101 103 105 107 109 111 113 115 117 119 121 123 125 127 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 1347 1348 1349 1350 1351 1352 2226 2227 2228"/>
+      <Unknown index="700" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 93 95 97 99 101 103 105 107 109 111 113 115 117 119 121 123 125 127 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 1347 1348 1349 1350 1351 1352 2226 2227 2228"/>
+      <Unknown index="702" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 93 95 97 99 101 103 105 107 109 111 113 115 117 119 121 123 125 127 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 1347 1348 1349 1350 1351 1352 2226 2227 2228"/>
+      <Unknown index="704" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 93 95 97 99 101 103 105 107 109 111 113 115 117 119 121 123 125 127 669 671 673 675 677 679 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 1347 1348 1349 1350 1351 1352 2226 2227 2228"/>
+      <Unknown index="706" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 105 107 109 111 113 115 117 119 121 123 125 127 129 131 133 135 137 139 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 1368 1369 1370 1371 1372 1373 2226 2227 2228"/>
+      <Unknown index="708" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 105 107 109 111 113 115 117 119 121 123 125 127 129 131 133 135 137 139 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 1368 1369 1370 1371 1372 1373 2226 2227 2228"/>
+      <Unknown index="710" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 105 107 109 111 113 115 117 119 121 123 125 127 129 131 133 135 137 139 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 1368 1369 1370 1371 1372 1373 2226 2227 2228"/>
+      <Unknown index="712" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 105 107 109 111 113 115 117 119 121 123 125 127 129 131 133 135 137 139 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 1368 1369 1370 1371 1372 1373 2226 2227 2228"/>
+      <Unknown index="714" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 105 107 109 111 113 115 117 119 121 123 125 127 129 131 133 135 137 139 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 1368 1369 1370 1371 1372 1373 2226 2227 2228"/>
+      <Unknown index="716" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 105 107 109 111 113 115 117 119 121 123 125 127 129 131 133 135 137 139 681 683 685 687 689 691 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 1368 1369 1370 1371 1372 1373 2226 2227 2228"/>
+      <Unknown index="718" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 117 119 121 123 125 127 129 131 133 135 137 139 141 143 145 147 149 151 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 1389 1390 1391 1392 1393 1394 2226 2227 2228"/>
+      <Unknown index="720" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 117 119 121 123 125 127 129 131 133 135 137 139 141 143 145 147 149 151 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 1389 1390 1391 1392 1393 1394 2226 2227 2228"/>
+      <Unknown index="722" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 117 119 121 123 125 127 129 131 133 135 137 139 141 143 145 147 149 151 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 1389 1390 1391 1392 1393 1394 2226 2227 2228"/>
+      <Unknown index="724" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 117 119 121 123 125 127 129 131 133 135 137 139 141 143 145 147 149 151 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 1389 1390 1391 1392 1393 1394 2226 2227 2228"/>
+      <Unknown index="726" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 117 119 121 123 125 127 129 131 133 135 137 139 141 143 145 147 149 151 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 1389 1390 1391 1392 1393 1394 2226 2227 2228"/>
+      <Unknown index="728" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 117 119 121 123 125 127 129 131 133 135 137 139 141 143 145 147 149 151 693 695 697 699 701 703 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 1389 1390 1391 1392 1393 1394 2226 2227 2228"/>
+      <Unknown index="730" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 129 131 133 135 137 139 141 143 145 147 149 151 153 155 157 159 161 163 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 1410 1411 1412 1413 1414 1415 2226 2227 2228"/>
+      <Unknown index="732" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 129 131 133 135 137 139 141 143 145 147 149 151 153 155 157 159 161 163 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 1410 1411 1412 1413 1414 1415 2226 2227 2228"/>
+      <Unknown index="734" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 129 131 133 135 137 139 141 143 145 147 149 151 153 155 157 159 161 163 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 1410 1411 1412 1413 1414 1415 2226 2227 2228"/>
+      <Unknown index="736" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 129 131 133 135 137 139 141 143 145 147 149 151 153 155 157 159 161 163 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 1410 1411 1412 1413 1414 1415 2226 2227 2228"/>
+      <Unknown index="738" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 129 131 133 135 137 139 141 143 145 147 149 151 153 155 157 159 161 163 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 1410 1411 1412 1413 1414 1415 2226 2227 2228"/>
+      <Unknown index="740" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 129 131 133 135 137 139 141 143 145 147 149 151 153 155 157 159 161 163 705 707 709 711 713 715 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 1410 1411 1412 1413 1414 1415 2226 2227 2228"/>
+      <Unknown index="742" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 141 143 145 147 149 151 153 155 157 159 161 163 165 167 169 171 173 175 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 1431 1432 1433 1434 1435 1436 2226 2227 2228"/>
+      <Unknown index="744" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 141 143 145 147 149 151 153 155 157 159 161 163 165 167 169 171 173 175 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 1431 1432 1433 1434 1435 1436 2226 2227 2228"/>
+      <Unknown index="746" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 141 143 145 147 149 151 153 155 157 159 161 163 165 167 169 171 173 175 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 1431 1432 1433 1434 1435 1436 2226 2227 2228"/>
+      <Unknown index="748" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 141 143 145 147 149 151 153 155 157 159 161 163 165 167 169 171 173 175 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 1431 1432 1433 1434 1435 1436 2226 2227 2228"/>
+      <Unknown index="750" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 141 143 145 147 149 151 153 155 157 159 161 163 165 167 169 171 173 175 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 1431 1432 1433 1434 1435 1436 2226 2227 2228"/>
+      <Unknown index="752" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 141 143 145 147 149 151 153 155 157 159 161 163 165 167 169 171 173 175 717 719 721 723 725 727 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 1431 1432 1433 1434 1435 1436 2226 2227 2228"/>
+      <Unknown index="754" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 153 155 157 159 161 163 165 167 169 171 173 175 177 179 181 183 185 187 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 1452 1453 1454 1455 1456 1457 2226 2227 2228"/>
+      <Unknown index="756" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 153 155 157 159 161 163 165 167 169 171 173 175 177 179 181 183 185 187 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 1452 1453 1454 1455 1456 1457 2226 2227 2228"/>
+      <Unknown index="758" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 153 155 157 159 161 163 165 167 169 171 173 175 177 179 181 183 185 187 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 1452 1453 1454 1455 1456 1457 2226 2227 2228"/>
+      <Unknown index="760" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 153 155 157 159 161 163 165 167 169 171 173 175 177 179 181 183 185 187 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 1452 1453 1454 1455 1456 1457 2226 2227 2228"/>
+      <Unknown index="762" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 153 155 157 159 161 163 165 167 169 171 173 175 177 179 181 183 185 187 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 1452 1453 1454 1455 1456 1457 2226 2227 2228"/>
+      <Unknown index="764" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 153 155 157 159 161 163 165 167 169 171 173 175 177 179 181 183 185 187 729 731 733 735 737 739 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 1452 1453 1454 1455 1456 1457 2226 2227 2228"/>
+      <Unknown index="766" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 165 167 169 171 173 175 177 179 181 183 185 187 189 191 193 195 197 199 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 1473 1474 1475 1476 1477 1478 2226 2227 2228"/>
+      <Unknown index="768" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 165 167 169 171 173 175 177 179 181 183 185 187 189 191 193 195 197 199 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 1473 1474 1475 1476 1477 1478 2226 2227 2228"/>
+      <Unknown index="770" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 165 167 169 171 173 175 177 179 181 183 185 187 189 191 193 195 197 199 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 1473 1474 1475 1476 1477 1478 2226 2227 2228"/>
+      <Unknown index="772" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 165 167 169 171 173 175 177 179 181 183 185 187 189 191 193 195 197 199 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 1473 1474 1475 1476 1477 1478 2226 2227 2228"/>
+      <Unknown index="774" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 165 167 169 171 173 175 177 179 181 183 185 187 189 191 193 195 197 199 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 1473 1474 1475 1476 1477 1478 2226 2227 2228"/>
+      <Unknown index="776" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 165 167 169 171 173 175 177 179 181 183 185 187 189 191 193 195 197 199 741 743 745 747 749 751 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 1473 1474 1475 1476 1477 1478 2226 2227 2228"/>
+      <Unknown index="778" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 177 179 181 183 185 187 189 191 193 195 197 199 201 203 205 207 209 211 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 1494 1495 1496 1497 1498 1499 2226 2227 2228"/>
+      <Unknown index="780" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 177 179 181 183 185 187 189 191 193 195 197 199 201 203 205 207 209 211 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 1494 1495 1496 1497 1498 1499 2226 2227 2228"/>
+      <Unknown index="782" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 177 179 181 183 185 187 189 191 193 195 197 199 201 203 205 207 209 211 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 1494 1495 1496 1497 1498 1499 2226 2227 2228"/>
+      <Unknown index="784" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 177 179 181 183 185 187 189 191 193 195 197 199 201 203 205 207 209 211 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 1494 1495 1496 1497 1498 1499 2226 2227 2228"/>
+      <Unknown index="786" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 177 179 181 183 185 187 189 191 193 195 197 199 201 203 205 207 209 211 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 1494 1495 1496 1497 1498 1499 2226 2227 2228"/>
+      <Unknown index="788" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 177 179 181 183 185 187 189 191 193 195 197 199 201 203 205 207 209 211 753 755 757 759 761 763 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 1494 1495 1496 1497 1498 1499 2226 2227 2228"/>
+      <Unknown index="790" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 189 191 193 195 197 199 201 203 205 207 209 211 213 215 217 219 221 223 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 1515 1516 1517 1518 1519 1520 2226 2227 2228"/>
+      <Unknown index="792" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 189 191 193 195 197 199 201 203 205 207 209 211 213 215 217 219 221 223 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 1515 1516 1517 1518 1519 1520 2226 2227 2228"/>
+      <Unknown index="794" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 189 191 193 195 197 199 201 203 205 207 209 211 213 215 217 219 221 223 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 1515 1516 1517 1518 1519 1520 2226 2227 2228"/>
+      <Unknown index="796" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 189 191 193 195 197 199 201 203 205 207 209 211 213 215 217 219 221 223 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 1515 1516 1517 1518 1519 1520 2226 2227 2228"/>
+      <Unknown index="798" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 189 191 193 195 197 199 201 203 205 207 209 211 213 215 217 219 221 223 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 1515 1516 1517 1518 1519 1520 2226 2227 2228"/>
+      <Unknown index="800" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 189 191 193 195 197 199 201 203 205 207 209 211 213 215 217 219 221 223 765 767 769 771 773 775 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 1515 1516 1517 1518 1519 1520 2226 2227 2228"/>
+      <Unknown index="802" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 201 203 205 207 209 211 213 215 217 219 221 223 225 227 229 231 233 235 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 1536 1537 1538 1539 1540 1541 2226 2227 2228"/>
+      <Unknown index="804" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 201 203 205 207 209 211 213 215 217 219 221 223 225 227 229 231 233 235 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 1536 1537 1538 1539 1540 1541 2226 2227 2228"/>
+      <Unknown index="806" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 201 203 205 207 209 211 213 215 217 219 221 223 225 227 229 231 233 235 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 1536 1537 1538 1539 1540 1541 2226 2227 2228"/>
+      <Unknown index="808" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 201 203 205 207 209 211 213 215 217 219 221 223 225 227 229 231 233 235 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 1536 1537 1538 1539 1540 1541 2226 2227 2228"/>
+      <Unknown index="810" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 201 203 205 207 209 211 213 215 217 219 221 223 225 227 229 231 233 235 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 1536 1537 1538 1539 1540 1541 2226 2227 2228"/>
+      <Unknown index="812" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 201 203 205 207 209 211 213 215 217 219 221 223 225 227 229 231 233 235 777 779 781 783 785 787 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 1536 1537 1538 1539 1540 1541 2226 2227 2228"/>
+      <Unknown index="814" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 213 215 217 219 221 223 225 227 229 231 233 235 237 239 241 243 245 247 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 1557 1558 1559 1560 1561 1562 2226 2227 2228"/>
+      <Unknown index="816" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 213 215 217 219 221 223 225 227 229 231 233 235 237 239 241 243 245 247 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 1557 1558 1559 1560 1561 1562 2226 2227 2228"/>
+      <Unknown index="818" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 213 215 217 219 221 223 225 227 229 231 233 235 237 239 241 243 245 247 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 1557 1558 1559 1560 1561 1562 2226 2227 2228"/>
+      <Unknown index="820" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 213 215 217 219 221 223 225 227 229 231 233 235 237 239 241 243 245 247 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 1557 1558 1559 1560 1561 1562 2226 2227 2228"/>
+      <Unknown index="822" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 213 215 217 219 221 223 225 227 229 231 233 235 237 239 241 243 245 247 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 1557 1558 1559 1560 1561 1562 2226 2227 2228"/>
+      <Unknown index="824" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 213 215 217 219 221 223 225 227 229 231 233 235 237 239 241 243 245 247 789 791 793 795 797 799 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 1557 1558 1559 1560 1561 1562 2226 2227 2228"/>
+      <Unknown index="826" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 225 227 229 231 233 235 237 239 241 243 245 247 249 251 253 255 257 259 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 1578 1579 1580 1581 1582 1583 2226 2227 2228"/>
+      <Unknown index="828" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 225 227 229 231 233 235 237 239 241 243 245 247 249 251 253 255 257 259 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 1578 1579 1580 1581 1582 1583 2226 2227 2228"/>
+      <Unknown index="830" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 225 227 229 231 233 235 237 239 241 243 245 247 249 251 253 255 257 259 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 1578 1579 1580 1581 1582 1583 2226 2227 2228"/>
+      <Unknown index="832" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 225 227 229 231 233 235 237 239 241 243 245 247 249 251 253 255 257 259 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 1578 1579 1580 1581 1582 1583 2226 2227 2228"/>
+      <Unknown index="834" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 225 227 229 231 233 235 237 239 241 243 245 247 249 251 253 255 257 259 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 1578 1579 1580 1581 1582 1583 2226 2227 2228"/>
+      <Unknown index="836" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 225 227 229 231 233 235 237 239 241 243 245 247 249 251 253 255 257 259 801 803 805 807 809 811 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 1578 1579 1580 1581 1582 1583 2226 2227 2228"/>
+      <Unknown index="838" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 237 239 241 243 245 247 249 251 253 255 257 259 261 263 265 267 269 271 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 1599 1600 1601 1602 1603 1604 2226 2227 2228"/>
+      <Unknown index="840" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 237 239 241 243 245 247 249 251 253 255 257 259 261 263 265 267 269 271 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 1599 1600 1601 1602 1603 1604 2226 2227 2228"/>
+      <Unknown index="842" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 237 239 241 243 245 247 249 251 253 255 257 259 261 263 265 267 269 271 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 1599 1600 1601 1602 1603 1604 2226 2227 2228"/>
+      <Unknown index="844" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 237 239 241 243 245 247 249 251 253 255 257 259 261 263 265 267 269 271 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 1599 1600 1601 1602 1603 1604 2226 2227 2228"/>
+      <Unknown index="846" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 237 239 241 243 245 247 249 251 253 255 257 259 261 263 265 267 269 271 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 1599 1600 1601 1602 1603 1604 2226 2227 2228"/>
+      <Unknown index="848" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 237 239 241 243 245 247 249 251 253 255 257 259 261 263 265 267 269 271 813 815 817 819 821 823 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 1599 1600 1601 1602 1603 1604 2226 2227 2228"/>
+      <Unknown index="850" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 249 251 253 255 257 259 261 263 265 267 269 271 273 275 277 279 281 283 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 1620 1621 1622 1623 1624 1625 2226 2227 2228"/>
+      <Unknown index="852" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 249 251 253 255 257 259 261 263 265 267 269 271 273 275 277 279 281 283 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 1620 1621 1622 1623 1624 1625 2226 2227 2228"/>
+      <Unknown index="854" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 249 251 253 255 257 259 261 263 265 267 269 271 273 275 277 279 281 283 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 1620 1621 1622 1623 1624 1625 2226 2227 2228"/>
+      <Unknown index="856" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 249 251 253 255 257 259 261 263 265 267 269 271 273 275 277 279 281 283 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 1620 1621 1622 1623 1624 1625 2226 2227 2228"/>
+      <Unknown index="858" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 249 251 253 255 257 259 261 263 265 267 269 271 273 275 277 279 281 283 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 1620 1621 1622 1623 1624 1625 2226 2227 2228"/>
+      <Unknown index="860" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 249 251 253 255 257 259 261 263 265 267 269 271 273 275 277 279 281 283 825 827 829 831 833 835 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 1620 1621 1622 1623 1624 1625 2226 2227 2228"/>
+      <Unknown index="862" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 261 263 265 267 269 271 273 275 277 279 281 283 285 287 289 291 293 295 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 1641 1642 1643 1644 1645 1646 2226 2227 2228"/>
+      <Unknown index="864" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 261 263 265 267 269 271 273 275 277 279 281 283 285 287 289 291 293 295 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 1641 1642 1643 1644 1645 1646 2226 2227 2228"/>
+      <Unknown index="866" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 261 263 265 267 269 271 273 275 277 279 281 283 285 287 289 291 293 295 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 1641 1642 1643 1644 1645 1646 2226 2227 2228"/>
+      <Unknown index="868" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 261 263 265 267 269 271 273 275 277 279 281 283 285 287 289 291 293 295 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 1641 1642 1643 1644 1645 1646 2226 2227 2228"/>
+      <Unknown index="870" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 261 263 265 267 269 271 273 275 277 279 281 283 285 287 289 291 293 295 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 1641 1642 1643 1644 1645 1646 2226 2227 2228"/>
+      <Unknown index="872" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 261 263 265 267 269 271 273 275 277 279 281 283 285 287 289 291 293 295 837 839 841 843 845 847 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 1641 1642 1643 1644 1645 1646 2226 2227 2228"/>
+      <Unknown index="874" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 273 275 277 279 281 283 285 287 289 291 293 295 297 299 301 303 305 307 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 1662 1663 1664 1665 1666 1667 2226 2227 2228"/>
+      <Unknown index="876" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 273 275 277 279 281 283 285 287 289 291 293 295 297 299 301 303 305 307 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 1662 1663 1664 1665 1666 1667 2226 2227 2228"/>
+      <Unknown index="878" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 273 275 277 279 281 283 285 287 289 291 293 295 297 299 301 303 305 307 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 1662 1663 1664 1665 1666 1667 2226 2227 2228"/>
+      <Unknown index="880" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 273 275 277 279 281 283 285 287 289 291 293 295 297 299 301 303 305 307 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 1662 1663 1664 1665 1666 1667 2226 2227 2228"/>
+      <Unknown index="882" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 273 275 277 279 281 283 285 287 289 291 293 295 297 299 301 303 305 307 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 1662 1663 1664 1665 1666 1667 2226 2227 2228"/>
+      <Unknown index="884" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 273 275 277 279 281 283 285 287 289 291 293 295 297 299 301 303 305 307 849 851 853 855 857 859 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 1662 1663 1664 1665 1666 1667 2226 2227 2228"/>
+      <Unknown index="886" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 285 287 289 291 293 295 297 299 301 303 305 307 309 311 313 315 317 319 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 1683 1684 1685 1686 1687 1688 2226 2227 2228"/>
+      <Unknown index="888" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 285 287 289 291 293 295 297 299 301 303 305 307 309 311 313 315 317 319 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 1683 1684 1685 1686 1687 1688 2226 2227 2228"/>
+      <Unknown index="890" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 285 287 289 291 293 295 297 299 301 303 305 307 309 311 313 315 317 319 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 1683 1684 1685 1686 1687 1688 2226 2227 2228"/>
+      <Unknown index="892" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 285 287 289 291 293 295 297 299 301 303 305 307 309 311 313 315 317 319 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 1683 1684 1685 1686 1687 1688 2226 2227 2228"/>
+      <Unknown index="894" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 285 287 289 291 293 295 297 299 301 303 305 307 309 311 313 315 317 319 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 1683 1684 1685 1686 1687 1688 2226 2227 2228"/>
+      <Unknown index="896" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 285 287 289 291 293 295 297 299 301 303 305 307 309 311 313 315 317 319 861 863 865 867 869 871 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 1683 1684 1685 1686 1687 1688 2226 2227 2228"/>
+      <Unknown index="898" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 297 299 301 303 305 307 309 311 313 315 317 319 321 323 325 327 329 331 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 1704 1705 1706 1707 1708 1709 2226 2227 2228"/>
+      <Unknown index="900" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 297 299 301 303 305 307 309 311 313 315 317 319 321 323 325 327 329 331 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 1704 1705 1706 1707 1708 1709 2226 2227 2228"/>
+      <Unknown index="902" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 297 299 301 303 305 307 309 311 313 315 317 319 321 323 325 327 329 331 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 1704 1705 1706 1707 1708 1709 2226 2227 2228"/>
+      <Unknown index="904" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 297 299 301 303 305 307 309 311 313 315 317 319 321 323 325 327 329 331 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 1704 1705 1706 1707 1708 1709 2226 2227 2228"/>
+      <Unknown index="906" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 297 299 301 303 305 307 309 311 313 315 317 319 321 323 325 327 329 331 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 1704 1705 1706 1707 1708 1709 2226 2227 2228"/>
+      <Unknown index="908" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 297 299 301 303 305 307 309 311 313 315 317 319 321 323 325 327 329 331 873 875 877 879 881 883 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 1704 1705 1706 1707 1708 1709 2226 2227 2228"/>
+      <Unknown index="910" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 309 311 313 315 317 319 321 323 325 327 329 331 333 335 337 339 341 343 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 1725 1726 1727 1728 1729 1730 2226 2227 2228"/>
+      <Unknown index="912" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 309 311 313 315 317 319 321 323 325 327 329 331 333 335 337 339 341 343 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 1725 1726 1727 1728 1729 1730 2226 2227 2228"/>
+      <Unknown index="914" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 309 311 313 315 317 319 321 323 325 327 329 331 333 335 337 339 341 343 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 1725 1726 1727 1728 1729 1730 2226 2227 2228"/>
+      <Unknown index="916" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 309 311 313 315 317 319 321 323 325 327 329 331 333 335 337 339 341 343 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 1725 1726 1727 1728 1729 1730 2226 2227 2228"/>
+      <Unknown index="918" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 309 311 313 315 317 319 321 323 325 327 329 331 333 335 337 339 341 343 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 1725 1726 1727 1728 1729 1730 2226 2227 2228"/>
+      <Unknown index="920" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 309 311 313 315 317 319 321 323 325 327 329 331 333 335 337 339 341 343 885 887 889 891 893 895 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 1725 1726 1727 1728 1729 1730 2226 2227 2228"/>
+      <Unknown index="922" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 321 323 325 327 329 331 333 335 337 339 341 343 345 347 349 351 353 355 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 1746 1747 1748 1749 1750 1751 2226 2227 2228"/>
+      <Unknown index="924" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 321 323 325 327 329 331 333 335 337 339 341 343 345 347 349 351 353 355 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 1746 1747 1748 1749 1750 1751 2226 2227 2228"/>
+      <Unknown index="926" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 321 323 325 327 329 331 333 335 337 339 341 343 345 347 349 351 353 355 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 1746 1747 1748 1749 1750 1751 2226 2227 2228"/>
+      <Unknown index="928" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 321 323 325 327 329 331 333 335 337 339 341 343 345 347 349 351 353 355 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 1746 1747 1748 1749 1750 1751 2226 2227 2228"/>
+      <Unknown index="930" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 321 323 325 327 329 331 333 335 337 339 341 343 345 347 349 351 353 355 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 1746 1747 1748 1749 1750 1751 2226 2227 2228"/>
+      <Unknown index="932" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 321 323 325 327 329 331 333 335 337 339 341 343 345 347 349 351 353 355 897 899 901 903 905 907 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 1746 1747 1748 1749 1750 1751 2226 2227 2228"/>
+      <Unknown index="934" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 333 335 337 339 341 343 345 347 349 351 353 355 357 359 361 363 365 367 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 1767 1768 1769 1770 1771 1772 2226 2227 2228"/>
+      <Unknown index="936" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 333 335 337 339 341 343 345 347 349 351 353 355 357 359 361 363 365 367 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 1767 1768 1769 1770 1771 1772 2226 2227 2228"/>
+      <Unknown index="938" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 333 335 337 339 341 343 345 347 349 351 353 355 357 359 361 363 365 367 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 1767 1768 1769 1770 1771 1772 2226 2227 2228"/>
+      <Unknown index="940" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 333 335 337 339 341 343 345 347 349 351 353 355 357 359 361 363 365 367 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 1767 1768 1769 1770 1771 1772 2226 2227 2228"/>
+      <Unknown index="942" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 333 335 337 339 341 343 345 347 349 351 353 355 357 359 361 363 365 367 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 1767 1768 1769 1770 1771 1772 2226 2227 2228"/>
+      <Unknown index="944" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 333 335 337 339 341 343 345 347 349 351 353 355 357 359 361 363 365 367 909 911 913 915 917 919 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 1767 1768 1769 1770 1771 1772 2226 2227 2228"/>
+      <Unknown index="946" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 345 347 349 351 353 355 357 359 361 363 365 367 369 371 373 375 377 379 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 1788 1789 1790 1791 1792 1793 2226 2227 2228"/>
+      <Unknown index="948" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 345 347 349 351 353 355 357 359 361 363 365 367 369 371 373 375 377 379 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 1788 1789 1790 1791 1792 1793 2226 2227 2228"/>
+      <Unknown index="950" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 345 347 349 351 353 355 357 359 361 363 365 367 369 371 373 375 377 379 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 1788 1789 1790 1791 1792 1793 2226 2227 2228"/>
+      <Unknown index="952" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 345 347 349 351 353 355 357 359 361 363 365 367 369 371 373 375 377 379 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 1788 1789 1790 1791 1792 1793 2226 2227 2228"/>
+      <Unknown index="954" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 345 347 349 351 353 355 357 359 361 363 365 367 369 371 373 375 377 379 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 1788 1789 1790 1791 1792 1793 2226 2227 2228"/>
+      <Unknown index="956" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 345 347 349 351 353 355 357 359 361 363 365 367 369 371 373 375 377 379 921 923 925 927 929 931 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 1788 1789 1790 1791 1792 1793 2226 2227 2228"/>
+      <Unknown index="958" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 357 359 361 363 365 367 369 371 373 375 377 379 381 383 385 387 389 391 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 1809 1810 1811 1812 1813 1814 2226 2227 2228"/>
+      <Unknown index="960" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 357 359 361 363 365 367 369 371 373 375 377 379 381 383 385 387 389 391 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 1809 1810 1811 1812 1813 1814 2226 2227 2228"/>
+      <Unknown index="962" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 357 359 361 363 365 367 369 371 373 375 377 379 381 383 385 387 389 391 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 1809 1810 1811 1812 1813 1814 2226 2227 2228"/>
+      <Unknown index="964" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 357 359 361 363 365 367 369 371 373 375 377 379 381 383 385 387 389 391 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 1809 1810 1811 1812 1813 1814 2226 2227 2228"/>
+      <Unknown index="966" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 357 359 361 363 365 367 369 371 373 375 377 379 381 383 385 387 389 391 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 1809 1810 1811 1812 1813 1814 2226 2227 2228"/>
+      <Unknown index="968" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 357 359 361 363 365 367 369 371 373 375 377 379 381 383 385 387 389 391 933 935 937 939 941 943 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 1809 1810 1811 1812 1813 1814 2226 2227 2228"/>
+      <Unknown index="970" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1830 1831 1832 1833 1834 1835 2226 2227 2228"/>
+      <Unknown index="972" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1830 1831 1832 1833 1834 1835 2226 2227 2228"/>
+      <Unknown index="974" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1830 1831 1832 1833 1834 1835 2226 2227 2228"/>
+      <Unknown index="976" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1830 1831 1832 1833 1834 1835 2226 2227 2228"/>
+      <Unknown index="978" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1830 1831 1832 1833 1834 1835 2226 2227 2228"/>
+      <Unknown index="980" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 369 371 373 375 377 379 381 383 385 387 389 391 393 395 397 399 401 403 945 947 949 951 953 955 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1830 1831 1832 1833 1834 1835 2226 2227 2228"/>
+      <Unknown index="982" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1851 1852 1853 1854 1855 1856 2226 2227 2228"/>
+      <Unknown index="984" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1851 1852 1853 1854 1855 1856 2226 2227 2228"/>
+      <Unknown index="986" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1851 1852 1853 1854 1855 1856 2226 2227 2228"/>
+      <Unknown index="988" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1851 1852 1853 1854 1855 1856 2226 2227 2228"/>
+      <Unknown index="990" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1851 1852 1853 1854 1855 1856 2226 2227 2228"/>
+      <Unknown index="992" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 381 383 385 387 389 391 393 395 397 399 401 403 405 407 409 411 413 415 957 959 961 963 965 967 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1851 1852 1853 1854 1855 1856 2226 2227 2228"/>
+      <Unknown index="994" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1872 1873 1874 1875 1876 1877 2226 2227 2228"/>
+      <Unknown index="996" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1872 1873 1874 1875 1876 1877 2226 2227 2228"/>
+      <Unknown index="998" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1872 1873 1874 1875 1876 1877 2226 2227 2228"/>
+      <Unknown index="1000" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1872 1873 1874 1875 1876 1877 2226 2227 2228"/>
+      <Unknown index="1002" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1872 1873 1874 1875 1876 1877 2226 2227 2228"/>
+      <Unknown index="1004" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 393 395 397 399 401 403 405 407 409 411 413 415 417 419 421 423 425 427 969 971 973 975 977 979 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1872 1873 1874 1875 1876 1877 2226 2227 2228"/>
+      <Unknown index="1006" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1893 1894 1895 1896 1897 1898 2226 2227 2228"/>
+      <Unknown index="1008" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1893 1894 1895 1896 1897 1898 2226 2227 2228"/>
+      <Unknown index="1010" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1893 1894 1895 1896 1897 1898 2226 2227 2228"/>
+      <Unknown index="1012" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1893 1894 1895 1896 1897 1898 2226 2227 2228"/>
+      <Unknown index="1014" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1893 1894 1895 1896 1897 1898 2226 2227 2228"/>
+      <Unknown index="1016" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 405 407 409 411 413 415 417 419 421 423 425 427 429 431 433 435 437 439 981 983 985 987 989 991 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1893 1894 1895 1896 1897 1898 2226 2227 2228"/>
+      <Unknown index="1018" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1914 1915 1916 1917 1918 1919 2226 2227 2228"/>
+      <Unknown index="1020" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1914 1915 1916 1917 1918 1919 2226 2227 2228"/>
+      <Unknown index="1022" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1914 1915 1916 1917 1918 1919 2226 2227 2228"/>
+      <Unknown index="1024" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1914 1915 1916 1917 1918 1919 2226 2227 2228"/>
+      <Unknown index="1026" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1914 1915 1916 1917 1918 1919 2226 2227 2228"/>
+      <Unknown index="1028" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 417 419 421 423 425 427 429 431 433 435 437 439 441 443 445 447 449 451 993 995 997 999 1001 1003 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1914 1915 1916 1917 1918 1919 2226 2227 2228"/>
+      <Unknown index="1030" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1935 1936 1937 1938 1939 1940 2226 2227 2228"/>
+      <Unknown index="1032" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1935 1936 1937 1938 1939 1940 2226 2227 2228"/>
+      <Unknown index="1034" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1935 1936 1937 1938 1939 1940 2226 2227 2228"/>
+      <Unknown index="1036" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1935 1936 1937 1938 1939 1940 2226 2227 2228"/>
+      <Unknown index="1038" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1935 1936 1937 1938 1939 1940 2226 2227 2228"/>
+      <Unknown index="1040" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 429 431 433 435 437 439 441 443 445 447 449 451 453 455 457 459 461 463 1005 1007 1009 1011 1013 1015 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1935 1936 1937 1938 1939 1940 2226 2227 2228"/>
+      <Unknown index="1042" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1956 1957 1958 1959 1960 1961 2226 2227 2228"/>
+      <Unknown index="1044" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1956 1957 1958 1959 1960 1961 2226 2227 2228"/>
+      <Unknown index="1046" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1956 1957 1958 1959 1960 1961 2226 2227 2228"/>
+      <Unknown index="1048" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1956 1957 1958 1959 1960 1961 2226 2227 2228"/>
+      <Unknown index="1050" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1956 1957 1958 1959 1960 1961 2226 2227 2228"/>
+      <Unknown index="1052" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 441 443 445 447 449 451 453 455 457 459 461 463 465 467 469 471 473 475 1017 1019 1021 1023 1025 1027 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1956 1957 1958 1959 1960 1961 2226 2227 2228"/>
+      <Unknown index="1054" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1977 1978 1979 1980 1981 1982 2226 2227 2228"/>
+      <Unknown index="1056" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1977 1978 1979 1980 1981 1982 2226 2227 2228"/>
+      <Unknown index="1058" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1977 1978 1979 1980 1981 1982 2226 2227 2228"/>
+      <Unknown index="1060" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1977 1978 1979 1980 1981 1982 2226 2227 2228"/>
+      <Unknown index="1062" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1977 1978 1979 1980 1981 1982 2226 2227 2228"/>
+      <Unknown index="1064" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 453 455 457 459 461 463 465 467 469 471 473 475 477 479 481 483 485 487 1029 1031 1033 1035 1037 1039 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1977 1978 1979 1980 1981 1982 2226 2227 2228"/>
+      <Unknown index="1066" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 465 467 469 471 473 475 477 479 481 483 485 487 489 491 493 495 497 499 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1998 1999 2000 2001 2002 2003 2226 2227 2228"/>
+      <Unknown index="1068" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 465 467 469 471 473 475 477 479 481 483 485 487 489 491 493 495 497 499 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1998 1999 2000 2001 2002 2003 2226 2227 2228"/>
+      <Unknown index="1070" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 465 467 469 471 473 475 477 479 481 483 485 487 489 491 493 495 497 499 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1998 1999 2000 2001 2002 2003 2226 2227 2228"/>
+      <Unknown index="1072" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 465 467 469 471 473 475 477 479 481 483 485 487 489 491 493 495 497 499 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1998 1999 2000 2001 2002 2003 2226 2227 2228"/>
+      <Unknown index="1074" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 465 467 469 471 473 475 477 479 481 483 485 487 489 491 493 495 497 499 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1998 1999 2000 2001 2002 2003 2226 2227 2228"/>
+      <Unknown index="1076" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 465 467 469 471 473 475 477 479 481 483 485 487 489 491 493 495 497 499 1041 1043 1045 1047 1049 1051 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1998 1999 2000 2001 2002 2003 2226 2227 2228"/>
+      <Unknown index="1078" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 477 479 481 483 485 487 489 491 493 495 497 499 501 503 505 507 509 511 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 2019 2020 2021 2022 2023 2024 2226 2227 2228"/>
+      <Unknown index="1080" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 477 479 481 483 485 487 489 491 493 495 497 499 501 503 505 507 509 511 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 2019 2020 2021 2022 2023 2024 2226 2227 2228"/>
+      <Unknown index="1082" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 477 479 481 483 485 487 489 491 493 495 497 499 501 503 505 507 509 511 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 2019 2020 2021 2022 2023 2024 2226 2227 2228"/>
+      <Unknown index="1084" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 477 479 481 483 485 487 489 491 493 495 497 499 501 503 505 507 509 511 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 2019 2020 2021 2022 2023 2024 2226 2227 2228"/>
+      <Unknown index="1086" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 477 479 481 483 485 487 489 491 493 495 497 499 501 503 505 507 509 511 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 2019 2020 2021 2022 2023 2024 2226 2227 2228"/>
+      <Unknown index="1088" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 477 479 481 483 485 487 489 491 493 495 497 499 501 503 505 507 509 511 1053 1055 1057 1059 1061 1063 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 2019 2020 2021 2022 2023 2024 2226 2227 2228"/>
+      <Unknown index="1090" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 489 491 493 495 497 499 501 503 505 507 509 511 513 515 517 519 521 523 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 2040 2041 2042 2043 2044 2045 2226 2227 2228"/>
+      <Unknown index="1092" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 489 491 493 495 497 499 501 503 505 507 509 511 513 515 517 519 521 523 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 2040 2041 2042 2043 2044 2045 2226 2227 2228"/>
+      <Unknown index="1094" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 489 491 493 495 497 499 501 503 505 507 509 511 513 515 517 519 521 523 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 2040 2041 2042 2043 2044 2045 2226 2227 2228"/>
+      <Unknown index="1096" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 489 491 493 495 497 499 501 503 505 507 509 511 513 515 517 519 521 523 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 2040 2041 2042 2043 2044 2045 2226 2227 2228"/>
+      <Unknown index="1098" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 489 491 493 495 497 499 501 503 505 507 509 511 513 515 517 519 521 523 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 2040 2041 2042 2043 2044 2045 2226 2227 2228"/>
+      <Unknown index="1100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 489 491 493 495 497 499 501 503 505 507 509 511 513 515 517 519 521 523 1065 1067 1069 1071 1073 1075 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 2040 2041 2042 2043 2044 2045 2226 2227 2228"/>
+      <Unknown index="1102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 501 503 505 507 509 511 513 515 517 519 521 523 525 527 529 531 533 535 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 2061 2062 2063 2064 2065 2066 2226 2227 2228"/>
+      <Unknown index="1104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 501 503 505 507 509 511 513 515 517 519 521 523 525 527 529 531 533 535 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 2061 2062 2063 2064 2065 2066 2226 2227 2228"/>
+      <Unknown index="1106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 501 503 505 507 509 511 513 515 517 519 521 523 525 527 529 531 533 535 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 2061 2062 2063 2064 2065 2066 2226 2227 2228"/>
+      <Unknown index="1108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 501 503 505 507 509 511 513 515 517 519 521 523 525 527 529 531 533 535 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 2061 2062 2063 2064 2065 2066 2226 2227 2228"/>
+      <Unknown index="1110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 501 503 505 507 509 511 513 515 517 519 521 523 525 527 529 531 533 535 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 2061 2062 2063 2064 2065 2066 2226 2227 2228"/>
+      <Unknown index="1112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 501 503 505 507 509 511 513 515 517 519 521 523 525 527 529 531 533 535 1077 1079 1081 1083 1085 1087 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 2061 2062 2063 2064 2065 2066 2226 2227 2228"/>
+      <Unknown index="1114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 513 515 517 519 521 523 525 527 529 531 533 535 537 539 541 543 545 547 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 2082 2083 2084 2085 2086 2087 2226 2227 2228"/>
+      <Unknown index="1116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 513 515 517 519 521 523 525 527 529 531 533 535 537 539 541 543 545 547 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 2082 2083 2084 2085 2086 2087 2226 2227 2228"/>
+      <Unknown index="1118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 513 515 517 519 521 523 525 527 529 531 533 535 537 539 541 543 545 547 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 2082 2083 2084 2085 2086 2087 2226 2227 2228"/>
+      <Unknown index="1120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 513 515 517 519 521 523 525 527 529 531 533 535 537 539 541 543 545 547 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 2082 2083 2084 2085 2086 2087 2226 2227 2228"/>
+      <Unknown index="1122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 513 515 517 519 521 523 525 527 529 531 533 535 537 539 541 543 545 547 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 2082 2083 2084 2085 2086 2087 2226 2227 2228"/>
+      <Unknown index="1124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 513 515 517 519 521 523 525 527 529 531 533 535 537 539 541 543 545 547 1089 1091 1093 1095 1097 1099 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 2082 2083 2084 2085 2086 2087 2226 2227 2228"/>
+      <Unknown index="1126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 525 527 529 531 533 535 537 539 541 543 545 547 549 551 553 555 557 559 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 2103 2104 2105 2106 2107 2108 2226 2227 2228"/>
+      <Unknown index="1128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 525 527 529 531 533 535 537 539 541 543 545 547 549 551 553 555 557 559 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 2103 2104 2105 2106 2107 2108 2226 2227 2228"/>
+      <Unknown index="1130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 525 527 529 531 533 535 537 539 541 543 545 547 549 551 553 555 557 559 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 2103 2104 2105 2106 2107 2108 2226 2227 2228"/>
+      <Unknown index="1132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 525 527 529 531 533 535 537 539 541 543 545 547 549 551 553 555 557 559 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 2103 2104 2105 2106 2107 2108 2226 2227 2228"/>
+      <Unknown index="1134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 525 527 529 531 533 535 537 539 541 543 545 547 549 551 553 555 557 559 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 2103 2104 2105 2106 2107 2108 2226 2227 2228"/>
+      <Unknown index="1136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 525 527 529 531 533 535 537 539 541 543 545 547 549 551 553 555 557 559 1101 1103 1105 1107 1109 1111 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 2103 2104 2105 2106 2107 2108 2226 2227 2228"/>
+      <Unknown index="1138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 537 539 541 543 545 547 549 551 553 555 557 559 561 563 565 567 569 571 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 2124 2125 2126 2127 2128 2129 2226 2227 2228"/>
+      <Unknown index="1140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 537 539 541 543 545 547 549 551 553 555 557 559 561 563 565 567 569 571 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 2124 2125 2126 2127 2128 2129 2226 2227 2228"/>
+      <Unknown index="1142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 537 539 541 543 545 547 549 551 553 555 557 559 561 563 565 567 569 571 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 2124 2125 2126 2127 2128 2129 2226 2227 2228"/>
+      <Unknown index="1144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 537 539 541 543 545 547 549 551 553 555 557 559 561 563 565 567 569 571 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 2124 2125 2126 2127 2128 2129 2226 2227 2228"/>
+      <Unknown index="1146" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 537 539 541 543 545 547 549 551 553 555 557 559 561 563 565 567 569 571 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 2124 2125 2126 2127 2128 2129 2226 2227 2228"/>
+      <Unknown index="1148" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 537 539 541 543 545 547 549 551 553 555 557 559 561 563 565 567 569 571 1113 1115 1117 1119 1121 1123 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 2124 2125 2126 2127 2128 2129 2226 2227 2228"/>
+      <Unknown index="1150" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 549 551 553 555 557 559 561 563 565 567 569 571 573 575 577 579 581 583 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 2145 2146 2147 2148 2149 2150 2226 2227 2228"/>
+      <Unknown index="1152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 549 551 553 555 557 559 561 563 565 567 569 571 573 575 577 579 581 583 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 2145 2146 2147 2148 2149 2150 2226 2227 2228"/>
+      <Unknown index="1154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 549 551 553 555 557 559 561 563 565 567 569 571 573 575 577 579 581 583 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 2145 2146 2147 2148 2149 2150 2226 2227 2228"/>
+      <Unknown index="1156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 549 551 553 555 557 559 561 563 565 567 569 571 573 575 577 579 581 583 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 2145 2146 2147 2148 2149 2150 2226 2227 2228"/>
+      <Unknown index="1158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 549 551 553 555 557 559 561 563 565 567 569 571 573 575 577 579 581 583 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 2145 2146 2147 2148 2149 2150 2226 2227 2228"/>
+      <Unknown index="1160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 549 551 553 555 557 559 561 563 565 567 569 571 573 575 577 579 581 583 1125 1127 1129 1131 1133 1135 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 2145 2146 2147 2148 2149 2150 2226 2227 2228"/>
+      <Unknown index="1162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 561 563 565 567 569 571 573 575 577 579 581 583 585 587 589 591 593 595 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2166 2167 2168 2169 2170 2171 2226 2227 2228"/>
+      <Unknown index="1164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 561 563 565 567 569 571 573 575 577 579 581 583 585 587 589 591 593 595 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2166 2167 2168 2169 2170 2171 2226 2227 2228"/>
+      <Unknown index="1166" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 561 563 565 567 569 571 573 575 577 579 581 583 585 587 589 591 593 595 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2166 2167 2168 2169 2170 2171 2226 2227 2228"/>
+      <Unknown index="1168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 561 563 565 567 569 571 573 575 577 579 581 583 585 587 589 591 593 595 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2166 2167 2168 2169 2170 2171 2226 2227 2228"/>
+      <Unknown index="1170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 561 563 565 567 569 571 573 575 577 579 581 583 585 587 589 591 593 595 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2166 2167 2168 2169 2170 2171 2226 2227 2228"/>
+      <Unknown index="1172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 561 563 565 567 569 571 573 575 577 579 581 583 585 587 589 591 593 595 1137 1139 1141 1143 1145 1147 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2166 2167 2168 2169 2170 2171 2226 2227 2228"/>
+      <Unknown index="1174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 573 575 577 579 581 583 585 587 589 591 593 595 597 599 601 603 605 607 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2187 2188 2189 2190 2191 2192 2226 2227 2228"/>
+      <Unknown index="1176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 573 575 577 579 581 583 585 587 589 591 593 595 597 599 601 603 605 607 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2187 2188 2189 2190 2191 2192 2226 2227 2228"/>
+      <Unknown index="1178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 573 575 577 579 581 583 585 587 589 591 593 595 597 599 601 603 605 607 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2187 2188 2189 2190 2191 2192 2226 2227 2228"/>
+      <Unknown index="1180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 573 575 577 579 581 583 585 587 589 591 593 595 597 599 601 603 605 607 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2187 2188 2189 2190 2191 2192 2226 2227 2228"/>
+      <Unknown index="1182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 573 575 577 579 581 583 585 587 589 591 593 595 597 599 601 603 605 607 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2187 2188 2189 2190 2191 2192 2226 2227 2228"/>
+      <Unknown index="1184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 573 575 577 579 581 583 585 587 589 591 593 595 597 599 601 603 605 607 1149 1151 1153 1155 1157 1159 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2187 2188 2189 2190 2191 2192 2226 2227 2228"/>
+      <Unknown index="1186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 585 587 589 591 593 595 597 599 601 603 605 607 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2208 2209 2210 2211 2212 2213 2226 2227 2228"/>
+      <Unknown index="1188" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 585 587 589 591 593 595 597 599 601 603 605 607 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2208 2209 2210 2211 2212 2213 2226 2227 2228"/>
+      <Unknown index="1190" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 585 587 589 591 593 595 597 599 601 603 605 607 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2208 2209 2210 2211 2212 2213 2226 2227 2228"/>
+      <Unknown index="1192" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 585 587 589 591 593 595 597 599 601 603 605 607 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2208 2209 2210 2211 2212 2213 2226 2227 2228"/>
+      <Unknown index="1194" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 585 587 589 591 593 595 597 599 601 603 605 607 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2208 2209 2210 2211 2212 2213 2226 2227 2228"/>
+      <Unknown index="1196" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 585 587 589 591 593 595 597 599 601 603 605 607 1161 1163 1165 1167 1169 1171 1173 1175 1177 1179 1181 1183 1185 1187 1189 1191 1193 1195 2208 2209 2210 2211 2212 2213 2226 2227 2228"/>
+      <Unknown index="1197" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1198" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1199" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1206" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 2226 2227 2228"/>
+      <Unknown index="1207" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 23 2226 2227 2228"/>
+      <Unknown index="1208" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 25 2226 2227 2228"/>
+      <Unknown index="1209" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 27 2226 2227 2228"/>
+      <Unknown index="1210" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 29 2226 2227 2228"/>
+      <Unknown index="1211" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 31 2226 2227 2228"/>
+      <Unknown index="1212" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 609 2226 2227 2228"/>
+      <Unknown index="1213" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 611 2226 2227 2228"/>
+      <Unknown index="1214" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 613 2226 2227 2228"/>
+      <Unknown index="1215" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 615 2226 2227 2228"/>
+      <Unknown index="1216" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 617 2226 2227 2228"/>
+      <Unknown index="1217" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 619 2226 2227 2228"/>
+      <Unknown index="1218" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1219" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1220" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1227" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 33 2226 2227 2228"/>
+      <Unknown index="1228" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 35 2226 2227 2228"/>
+      <Unknown index="1229" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 37 2226 2227 2228"/>
+      <Unknown index="1230" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 39 2226 2227 2228"/>
+      <Unknown index="1231" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 41 2226 2227 2228"/>
+      <Unknown index="1232" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 43 2226 2227 2228"/>
+      <Unknown index="1233" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 621 2226 2227 2228"/>
+      <Unknown index="1234" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 623 2226 2227 2228"/>
+      <Unknown index="1235" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 625 2226 2227 2228"/>
+      <Unknown index="1236" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 627 2226 2227 2228"/>
+      <Unknown index="1237" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 629 2226 2227 2228"/>
+      <Unknown index="1238" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 631 2226 2227 2228"/>
+      <Unknown index="1239" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1240" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1241" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1248" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 45 2226 2227 2228"/>
+      <Unknown index="1249" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 47 2226 2227 2228"/>
+      <Unknown index="1250" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 49 2226 2227 2228"/>
+      <Unknown index="1251" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 51 2226 2227 2228"/>
+      <Unknown index="1252" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 53 2226 2227 2228"/>
+      <Unknown index="1253" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 55 2226 2227 2228"/>
+      <Unknown index="1254" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 633 2226 2227 2228"/>
+      <Unknown index="1255" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 635 2226 2227 2228"/>
+      <Unknown index="1256" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 637 2226 2227 2228"/>
+      <Unknown index="1257" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 639 2226 2227 2228"/>
+      <Unknown index="1258" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 641 2226 2227 2228"/>
+      <Unknown index="1259" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 643 2226 2227 2228"/>
+      <Unknown index="1260" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1261" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1262" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1269" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 57 2226 2227 2228"/>
+      <Unknown index="1270" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 59 2226 2227 2228"/>
+      <Unknown index="1271" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 61 2226 2227 2228"/>
+      <Unknown index="1272" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 63 2226 2227 2228"/>
+      <Unknown index="1273" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 65 2226 2227 2228"/>
+      <Unknown index="1274" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 67 2226 2227 2228"/>
+      <Unknown index="1275" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 645 2226 2227 2228"/>
+      <Unknown index="1276" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 647 2226 2227 2228"/>
+      <Unknown index="1277" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 649 2226 2227 2228"/>
+      <Unknown index="1278" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 651 2226 2227 2228"/>
+      <Unknown index="1279" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 653 2226 2227 2228"/>
+      <Unknown index="1280" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 655 2226 2227 2228"/>
+      <Unknown index="1281" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1282" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1283" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1290" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 69 2226 2227 2228"/>
+      <Unknown index="1291" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 71 2226 2227 2228"/>
+      <Unknown index="1292" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 73 2226 2227 2228"/>
+      <Unknown index="1293" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 2226 2227 2228"/>
+      <Unknown index="1294" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 77 2226 2227 2228"/>
+      <Unknown index="1295" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 79 2226 2227 2228"/>
+      <Unknown index="1296" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 657 2226 2227 2228"/>
+      <Unknown index="1297" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 659 2226 2227 2228"/>
+      <Unknown index="1298" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 661 2226 2227 2228"/>
+      <Unknown index="1299" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 663 2226 2227 2228"/>
+      <Unknown index="1300" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 665 2226 2227 2228"/>
+      <Unknown index="1301" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 667 2226 2227 2228"/>
+      <Unknown index="1302" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1303" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1304" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1311" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 81 2226 2227 2228"/>
+      <Unknown index="1312" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 83 2226 2227 2228"/>
+      <Unknown index="1313" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 85 2226 2227 2228"/>
+      <Unknown index="1314" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 87 2226 2227 2228"/>
+      <Unknown index="1315" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 89 2226 2227 2228"/>
+      <Unknown index="1316" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 91 2226 2227 2228"/>
+      <Unknown index="1317" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 669 2226 2227 2228"/>
+      <Unknown index="1318" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 671 2226 2227 2228"/>
+      <Unknown index="1319" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 673 2226 2227 2228"/>
+      <Unknown index="1320" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 675 2226 2227 2228"/>
+      <Unknown index="1321" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 677 2226 2227 2228"/>
+      <Unknown index="1322" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 679 2226 2227 2228"/>
+      <Unknown index="1323" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1324" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1325" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1332" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 93 2226 2227 2228"/>
+      <Unknown index="1333" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 95 2226 2227 2228"/>
+      <Unknown index="1334" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 97 2226 2227 2228"/>
+      <Unknown index="1335" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 99 2226 2227 2228"/>
+      <Unknown index="1336" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 101 2226 2227 2228"/>
+      <Unknown index="1337" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 103 2226 2227 2228"/>
+      <Unknown index="1338" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 681 2226 2227 2228"/>
+      <Unknown index="1339" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 683 2226 2227 2228"/>
+      <Unknown index="1340" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 685 2226 2227 2228"/>
+      <Unknown index="1341" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 687 2226 2227 2228"/>
+      <Unknown index="1342" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 689 2226 2227 2228"/>
+      <Unknown index="1343" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 691 2226 2227 2228"/>
+      <Unknown index="1344" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1345" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1346" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1353" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 105 2226 2227 2228"/>
+      <Unknown index="1354" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 107 2226 2227 2228"/>
+      <Unknown index="1355" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 109 2226 2227 2228"/>
+      <Unknown index="1356" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 111 2226 2227 2228"/>
+      <Unknown index="1357" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 113 2226 2227 2228"/>
+      <Unknown index="1358" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 115 2226 2227 2228"/>
+      <Unknown index="1359" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 693 2226 2227 2228"/>
+      <Unknown index="1360" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 695 2226 2227 2228"/>
+      <Unknown index="1361" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 697 2226 2227 2228"/>
+      <Unknown index="1362" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 699 2226 2227 2228"/>
+      <Unknown index="1363" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 701 2226 2227 2228"/>
+      <Unknown index="1364" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 703 2226 2227 2228"/>
+      <Unknown index="1365" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1366" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1367" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1374" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 117 2226 2227 2228"/>
+      <Unknown index="1375" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 119 2226 2227 2228"/>
+      <Unknown index="1376" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 121 2226 2227 2228"/>
+      <Unknown index="1377" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 123 2226 2227 2228"/>
+      <Unknown index="1378" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 125 2226 2227 2228"/>
+      <Unknown index="1379" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 127 2226 2227 2228"/>
+      <Unknown index="1380" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 705 2226 2227 2228"/>
+      <Unknown index="1381" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 707 2226 2227 2228"/>
+      <Unknown index="1382" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 709 2226 2227 2228"/>
+      <Unknown index="1383" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 711 2226 2227 2228"/>
+      <Unknown index="1384" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 713 2226 2227 2228"/>
+      <Unknown index="1385" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 715 2226 2227 2228"/>
+      <Unknown index="1386" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1387" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1388" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1395" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 129 2226 2227 2228"/>
+      <Unknown index="1396" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 131 2226 2227 2228"/>
+      <Unknown index="1397" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 133 2226 2227 2228"/>
+      <Unknown index="1398" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 135 2226 2227 2228"/>
+      <Unknown index="1399" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 137 2226 2227 2228"/>
+      <Unknown index="1400" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 139 2226 2227 2228"/>
+      <Unknown index="1401" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 717 2226 2227 2228"/>
+      <Unknown index="1402" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 719 2226 2227 2228"/>
+      <Unknown index="1403" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 721 2226 2227 2228"/>
+      <Unknown index="1404" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 723 2226 2227 2228"/>
+      <Unknown index="1405" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 725 2226 2227 2228"/>
+      <Unknown index="1406" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 727 2226 2227 2228"/>
+      <Unknown index="1407" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1408" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1409" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1416" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 141 2226 2227 2228"/>
+      <Unknown index="1417" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 143 2226 2227 2228"/>
+      <Unknown index="1418" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 145 2226 2227 2228"/>
+      <Unknown index="1419" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 147 2226 2227 2228"/>
+      <Unknown index="1420" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 149 2226 2227 2228"/>
+      <Unknown index="1421" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 151 2226 2227 2228"/>
+      <Unknown index="1422" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 729 2226 2227 2228"/>
+      <Unknown index="1423" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 731 2226 2227 2228"/>
+      <Unknown index="1424" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 733 2226 2227 2228"/>
+      <Unknown index="1425" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 735 2226 2227 2228"/>
+      <Unknown index="1426" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 737 2226 2227 2228"/>
+      <Unknown index="1427" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 739 2226 2227 2228"/>
+      <Unknown index="1428" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1429" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1430" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1437" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 153 2226 2227 2228"/>
+      <Unknown index="1438" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 155 2226 2227 2228"/>
+      <Unknown index="1439" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 157 2226 2227 2228"/>
+      <Unknown index="1440" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 159 2226 2227 2228"/>
+      <Unknown index="1441" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 161 2226 2227 2228"/>
+      <Unknown index="1442" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 163 2226 2227 2228"/>
+      <Unknown index="1443" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 741 2226 2227 2228"/>
+      <Unknown index="1444" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 743 2226 2227 2228"/>
+      <Unknown index="1445" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 745 2226 2227 2228"/>
+      <Unknown index="1446" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 747 2226 2227 2228"/>
+      <Unknown index="1447" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 749 2226 2227 2228"/>
+      <Unknown index="1448" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 751 2226 2227 2228"/>
+      <Unknown index="1449" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1450" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1451" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1458" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 165 2226 2227 2228"/>
+      <Unknown index="1459" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 167 2226 2227 2228"/>
+      <Unknown index="1460" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 169 2226 2227 2228"/>
+      <Unknown index="1461" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 171 2226 2227 2228"/>
+      <Unknown index="1462" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 173 2226 2227 2228"/>
+      <Unknown index="1463" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 175 2226 2227 2228"/>
+      <Unknown index="1464" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 753 2226 2227 2228"/>
+      <Unknown index="1465" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 755 2226 2227 2228"/>
+      <Unknown index="1466" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 757 2226 2227 2228"/>
+      <Unknown index="1467" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 759 2226 2227 2228"/>
+      <Unknown index="1468" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 761 2226 2227 2228"/>
+      <Unknown index="1469" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 763 2226 2227 2228"/>
+      <Unknown index="1470" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1471" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1472" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1479" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 177 2226 2227 2228"/>
+      <Unknown index="1480" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 179 2226 2227 2228"/>
+      <Unknown index="1481" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 181 2226 2227 2228"/>
+      <Unknown index="1482" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 183 2226 2227 2228"/>
+      <Unknown index="1483" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 185 2226 2227 2228"/>
+      <Unknown index="1484" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 187 2226 2227 2228"/>
+      <Unknown index="1485" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 765 2226 2227 2228"/>
+      <Unknown index="1486" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 767 2226 2227 2228"/>
+      <Unknown index="1487" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 769 2226 2227 2228"/>
+      <Unknown index="1488" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 771 2226 2227 2228"/>
+      <Unknown index="1489" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 773 2226 2227 2228"/>
+      <Unknown index="1490" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 775 2226 2227 2228"/>
+      <Unknown index="1491" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1492" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1493" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1500" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 189 2226 2227 2228"/>
+      <Unknown index="1501" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 191 2226 2227 2228"/>
+      <Unknown index="1502" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 193 2226 2227 2228"/>
+      <Unknown index="1503" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 195 2226 2227 2228"/>
+      <Unknown index="1504" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 197 2226 2227 2228"/>
+      <Unknown index="1505" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 199 2226 2227 2228"/>
+      <Unknown index="1506" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 777 2226 2227 2228"/>
+      <Unknown index="1507" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 779 2226 2227 2228"/>
+      <Unknown index="1508" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 781 2226 2227 2228"/>
+      <Unknown index="1509" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 783 2226 2227 2228"/>
+      <Unknown index="1510" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 785 2226 2227 2228"/>
+      <Unknown index="1511" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 787 2226 2227 2228"/>
+      <Unknown index="1512" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1513" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1514" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1521" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 201 2226 2227 2228"/>
+      <Unknown index="1522" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 203 2226 2227 2228"/>
+      <Unknown index="1523" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 205 2226 2227 2228"/>
+      <Unknown index="1524" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 207 2226 2227 2228"/>
+      <Unknown index="1525" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 209 2226 2227 2228"/>
+      <Unknown index="1526" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 211 2226 2227 2228"/>
+      <Unknown index="1527" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 789 2226 2227 2228"/>
+      <Unknown index="1528" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 791 2226 2227 2228"/>
+      <Unknown index="1529" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 793 2226 2227 2228"/>
+      <Unknown index="1530" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 795 2226 2227 2228"/>
+      <Unknown index="1531" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 797 2226 2227 2228"/>
+      <Unknown index="1532" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 799 2226 2227 2228"/>
+      <Unknown index="1533" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1534" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1535" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1542" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 213 2226 2227 2228"/>
+      <Unknown index="1543" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 215 2226 2227 2228"/>
+      <Unknown index="1544" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 217 2226 2227 2228"/>
+      <Unknown index="1545" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 219 2226 2227 2228"/>
+      <Unknown index="1546" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 221 2226 2227 2228"/>
+      <Unknown index="1547" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 223 2226 2227 2228"/>
+      <Unknown index="1548" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 801 2226 2227 2228"/>
+      <Unknown index="1549" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 803 2226 2227 2228"/>
+      <Unknown index="1550" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 805 2226 2227 2228"/>
+      <Unknown index="1551" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 807 2226 2227 2228"/>
+      <Unknown index="1552" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 809 2226 2227 2228"/>
+      <Unknown index="1553" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 811 2226 2227 2228"/>
+      <Unknown index="1554" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1555" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1556" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1563" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 225 2226 2227 2228"/>
+      <Unknown index="1564" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 227 2226 2227 2228"/>
+      <Unknown index="1565" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 229 2226 2227 2228"/>
+      <Unknown index="1566" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 231 2226 2227 2228"/>
+      <Unknown index="1567" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 233 2226 2227 2228"/>
+      <Unknown index="1568" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 235 2226 2227 2228"/>
+      <Unknown index="1569" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 813 2226 2227 2228"/>
+      <Unknown index="1570" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 815 2226 2227 2228"/>
+      <Unknown index="1571" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 817 2226 2227 2228"/>
+      <Unknown index="1572" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 819 2226 2227 2228"/>
+      <Unknown index="1573" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 821 2226 2227 2228"/>
+      <Unknown index="1574" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 823 2226 2227 2228"/>
+      <Unknown index="1575" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1576" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1577" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1584" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 237 2226 2227 2228"/>
+      <Unknown index="1585" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 239 2226 2227 2228"/>
+      <Unknown index="1586" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 241 2226 2227 2228"/>
+      <Unknown index="1587" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 243 2226 2227 2228"/>
+      <Unknown index="1588" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 245 2226 2227 2228"/>
+      <Unknown index="1589" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 247 2226 2227 2228"/>
+      <Unknown index="1590" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 825 2226 2227 2228"/>
+      <Unknown index="1591" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 827 2226 2227 2228"/>
+      <Unknown index="1592" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 829 2226 2227 2228"/>
+      <Unknown index="1593" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 831 2226 2227 2228"/>
+      <Unknown index="1594" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 833 2226 2227 2228"/>
+      <Unknown index="1595" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 835 2226 2227 2228"/>
+      <Unknown index="1596" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1597" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1598" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1605" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 249 2226 2227 2228"/>
+      <Unknown index="1606" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 251 2226 2227 2228"/>
+      <Unknown index="1607" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 253 2226 2227 2228"/>
+      <Unknown index="1608" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 255 2226 2227 2228"/>
+      <Unknown index="1609" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 257 2226 2227 2228"/>
+      <Unknown index="1610" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 259 2226 2227 2228"/>
+      <Unknown index="1611" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 837 2226 2227 2228"/>
+      <Unknown index="1612" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 839 2226 2227 2228"/>
+      <Unknown index="1613" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 841 2226 2227 2228"/>
+      <Unknown index="1614" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 843 2226 2227 2228"/>
+      <Unknown index="1615" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 845 2226 2227 2228"/>
+      <Unknown index="1616" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 847 2226 2227 2228"/>
+      <Unknown index="1617" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1618" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1619" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1626" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 261 2226 2227 2228"/>
+      <Unknown index="1627" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 263 2226 2227 2228"/>
+      <Unknown index="1628" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 265 2226 2227 2228"/>
+      <Unknown index="1629" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 267 2226 2227 2228"/>
+      <Unknown index="1630" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 269 2226 2227 2228"/>
+      <Unknown index="1631" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 271 2226 2227 2228"/>
+      <Unknown index="1632" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 849 2226 2227 2228"/>
+      <Unknown index="1633" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 851 2226 2227 2228"/>
+      <Unknown index="1634" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 853 2226 2227 2228"/>
+      <Unknown index="1635" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 855 2226 2227 2228"/>
+      <Unknown index="1636" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 857 2226 2227 2228"/>
+      <Unknown index="1637" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 859 2226 2227 2228"/>
+      <Unknown index="1638" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1639" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1640" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1647" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 273 2226 2227 2228"/>
+      <Unknown index="1648" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 275 2226 2227 2228"/>
+      <Unknown index="1649" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 277 2226 2227 2228"/>
+      <Unknown index="1650" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 279 2226 2227 2228"/>
+      <Unknown index="1651" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 281 2226 2227 2228"/>
+      <Unknown index="1652" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 283 2226 2227 2228"/>
+      <Unknown index="1653" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 861 2226 2227 2228"/>
+      <Unknown index="1654" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 863 2226 2227 2228"/>
+      <Unknown index="1655" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 865 2226 2227 2228"/>
+      <Unknown index="1656" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 867 2226 2227 2228"/>
+      <Unknown index="1657" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 869 2226 2227 2228"/>
+      <Unknown index="1658" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 871 2226 2227 2228"/>
+      <Unknown index="1659" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1660" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1661" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1668" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 285 2226 2227 2228"/>
+      <Unknown index="1669" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 287 2226 2227 2228"/>
+      <Unknown index="1670" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 289 2226 2227 2228"/>
+      <Unknown index="1671" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 291 2226 2227 2228"/>
+      <Unknown index="1672" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 293 2226 2227 2228"/>
+      <Unknown index="1673" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 295 2226 2227 2228"/>
+      <Unknown index="1674" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 873 2226 2227 2228"/>
+      <Unknown index="1675" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 875 2226 2227 2228"/>
+      <Unknown index="1676" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 877 2226 2227 2228"/>
+      <Unknown index="1677" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 879 2226 2227 2228"/>
+      <Unknown index="1678" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 881 2226 2227 2228"/>
+      <Unknown index="1679" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 883 2226 2227 2228"/>
+      <Unknown index="1680" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1681" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1682" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1689" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 297 2226 2227 2228"/>
+      <Unknown index="1690" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 299 2226 2227 2228"/>
+      <Unknown index="1691" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 301 2226 2227 2228"/>
+      <Unknown index="1692" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 303 2226 2227 2228"/>
+      <Unknown index="1693" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 305 2226 2227 2228"/>
+      <Unknown index="1694" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 307 2226 2227 2228"/>
+      <Unknown index="1695" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 885 2226 2227 2228"/>
+      <Unknown index="1696" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 887 2226 2227 2228"/>
+      <Unknown index="1697" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 889 2226 2227 2228"/>
+      <Unknown index="1698" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 891 2226 2227 2228"/>
+      <Unknown index="1699" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 893 2226 2227 2228"/>
+      <Unknown index="1700" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 895 2226 2227 2228"/>
+      <Unknown index="1701" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1702" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1703" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1710" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 309 2226 2227 2228"/>
+      <Unknown index="1711" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 311 2226 2227 2228"/>
+      <Unknown index="1712" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 313 2226 2227 2228"/>
+      <Unknown index="1713" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 315 2226 2227 2228"/>
+      <Unknown index="1714" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 317 2226 2227 2228"/>
+      <Unknown index="1715" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 319 2226 2227 2228"/>
+      <Unknown index="1716" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 897 2226 2227 2228"/>
+      <Unknown index="1717" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 899 2226 2227 2228"/>
+      <Unknown index="1718" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 901 2226 2227 2228"/>
+      <Unknown index="1719" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 903 2226 2227 2228"/>
+      <Unknown index="1720" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 905 2226 2227 2228"/>
+      <Unknown index="1721" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 907 2226 2227 2228"/>
+      <Unknown index="1722" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1723" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1724" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1731" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 321 2226 2227 2228"/>
+      <Unknown index="1732" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 323 2226 2227 2228"/>
+      <Unknown index="1733" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 325 2226 2227 2228"/>
+      <Unknown index="1734" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 327 2226 2227 2228"/>
+      <Unknown index="1735" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 329 2226 2227 2228"/>
+      <Unknown index="1736" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 331 2226 2227 2228"/>
+      <Unknown index="1737" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 909 2226 2227 2228"/>
+      <Unknown index="1738" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 911 2226 2227 2228"/>
+      <Unknown index="1739" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 913 2226 2227 2228"/>
+      <Unknown index="1740" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 915 2226 2227 2228"/>
+      <Unknown index="1741" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 917 2226 2227 2228"/>
+      <Unknown index="1742" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 919 2226 2227 2228"/>
+      <Unknown index="1743" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1744" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1745" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1752" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 333 2226 2227 2228"/>
+      <Unknown index="1753" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 335 2226 2227 2228"/>
+      <Unknown index="1754" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 337 2226 2227 2228"/>
+      <Unknown index="1755" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 339 2226 2227 2228"/>
+      <Unknown index="1756" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 341 2226 2227 2228"/>
+      <Unknown index="1757" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 343 2226 2227 2228"/>
+      <Unknown index="1758" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 921 2226 2227 2228"/>
+      <Unknown index="1759" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 923 2226 2227 2228"/>
+      <Unknown index="1760" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 925 2226 2227 2228"/>
+      <Unknown index="1761" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 927 2226 2227 2228"/>
+      <Unknown index="1762" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 929 2226 2227 2228"/>
+      <Unknown index="1763" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 931 2226 2227 2228"/>
+      <Unknown index="1764" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1765" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1766" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1773" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 345 2226 2227 2228"/>
+      <Unknown index="1774" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 347 2226 2227 2228"/>
+      <Unknown index="1775" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 349 2226 2227 2228"/>
+      <Unknown index="1776" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 351 2226 2227 2228"/>
+      <Unknown index="1777" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 353 2226 2227 2228"/>
+      <Unknown index="1778" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 355 2226 2227 2228"/>
+      <Unknown index="1779" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 933 2226 2227 2228"/>
+      <Unknown index="1780" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 935 2226 2227 2228"/>
+      <Unknown index="1781" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 937 2226 2227 2228"/>
+      <Unknown index="1782" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 939 2226 2227 2228"/>
+      <Unknown index="1783" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 941 2226 2227 2228"/>
+      <Unknown index="1784" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 943 2226 2227 2228"/>
+      <Unknown index="1785" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1786" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1787" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1794" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 357 2226 2227 2228"/>
+      <Unknown index="1795" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 359 2226 2227 2228"/>
+      <Unknown index="1796" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 361 2226 2227 2228"/>
+      <Unknown index="1797" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 363 2226 2227 2228"/>
+      <Unknown index="1798" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 365 2226 2227 2228"/>
+      <Unknown index="1799" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 367 2226 2227 2228"/>
+      <Unknown index="1800" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 945 2226 2227 2228"/>
+      <Unknown index="1801" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 947 2226 2227 2228"/>
+      <Unknown index="1802" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 949 2226 2227 2228"/>
+      <Unknown index="1803" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 951 2226 2227 2228"/>
+      <Unknown index="1804" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 953 2226 2227 2228"/>
+      <Unknown index="1805" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 955 2226 2227 2228"/>
+      <Unknown index="1806" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1807" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1808" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1815" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 369 2226 2227 2228"/>
+      <Unknown index="1816" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 371 2226 2227 2228"/>
+      <Unknown index="1817" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 373 2226 2227 2228"/>
+      <Unknown index="1818" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 375 2226 2227 2228"/>
+      <Unknown index="1819" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 377 2226 2227 2228"/>
+      <Unknown index="1820" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 379 2226 2227 2228"/>
+      <Unknown index="1821" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 957 2226 2227 2228"/>
+      <Unknown index="1822" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 959 2226 2227 2228"/>
+      <Unknown index="1823" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 961 2226 2227 2228"/>
+      <Unknown index="1824" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 963 2226 2227 2228"/>
+      <Unknown index="1825" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 965 2226 2227 2228"/>
+      <Unknown index="1826" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 967 2226 2227 2228"/>
+      <Unknown index="1827" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1828" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1829" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1836" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 381 2226 2227 2228"/>
+      <Unknown index="1837" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 383 2226 2227 2228"/>
+      <Unknown index="1838" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 385 2226 2227 2228"/>
+      <Unknown index="1839" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 387 2226 2227 2228"/>
+      <Unknown index="1840" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 389 2226 2227 2228"/>
+      <Unknown index="1841" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 391 2226 2227 2228"/>
+      <Unknown index="1842" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 969 2226 2227 2228"/>
+      <Unknown index="1843" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 971 2226 2227 2228"/>
+      <Unknown index="1844" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 973 2226 2227 2228"/>
+      <Unknown index="1845" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 975 2226 2227 2228"/>
+      <Unknown index="1846" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 977 2226 2227 2228"/>
+      <Unknown index="1847" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 979 2226 2227 2228"/>
+      <Unknown index="1848" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1849" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1850" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1857" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 393 2226 2227 2228"/>
+      <Unknown index="1858" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 395 2226 2227 2228"/>
+      <Unknown index="1859" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 397 2226 2227 2228"/>
+      <Unknown index="1860" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 399 2226 2227 2228"/>
+      <Unknown index="1861" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 401 2226 2227 2228"/>
+      <Unknown index="1862" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 403 2226 2227 2228"/>
+      <Unknown index="1863" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 981 2226 2227 2228"/>
+      <Unknown index="1864" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 983 2226 2227 2228"/>
+      <Unknown index="1865" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 985 2226 2227 2228"/>
+      <Unknown index="1866" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 987 2226 2227 2228"/>
+      <Unknown index="1867" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 989 2226 2227 2228"/>
+      <Unknown index="1868" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 991 2226 2227 2228"/>
+      <Unknown index="1869" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1870" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1871" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1878" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 405 2226 2227 2228"/>
+      <Unknown index="1879" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 407 2226 2227 2228"/>
+      <Unknown index="1880" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 409 2226 2227 2228"/>
+      <Unknown index="1881" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 411 2226 2227 2228"/>
+      <Unknown index="1882" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 413 2226 2227 2228"/>
+      <Unknown index="1883" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 415 2226 2227 2228"/>
+      <Unknown index="1884" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 993 2226 2227 2228"/>
+      <Unknown index="1885" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 995 2226 2227 2228"/>
+      <Unknown index="1886" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 997 2226 2227 2228"/>
+      <Unknown index="1887" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 999 2226 2227 2228"/>
+      <Unknown index="1888" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1001 2226 2227 2228"/>
+      <Unknown index="1889" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1003 2226 2227 2228"/>
+      <Unknown index="1890" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1891" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1892" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1899" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 417 2226 2227 2228"/>
+      <Unknown index="1900" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 419 2226 2227 2228"/>
+      <Unknown index="1901" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 421 2226 2227 2228"/>
+      <Unknown index="1902" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 423 2226 2227 2228"/>
+      <Unknown index="1903" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 425 2226 2227 2228"/>
+      <Unknown index="1904" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 427 2226 2227 2228"/>
+      <Unknown index="1905" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1005 2226 2227 2228"/>
+      <Unknown index="1906" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1007 2226 2227 2228"/>
+      <Unknown index="1907" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1009 2226 2227 2228"/>
+      <Unknown index="1908" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1011 2226 2227 2228"/>
+      <Unknown index="1909" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1013 2226 2227 2228"/>
+      <Unknown index="1910" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1015 2226 2227 2228"/>
+      <Unknown index="1911" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1912" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1913" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1920" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 429 2226 2227 2228"/>
+      <Unknown index="1921" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 431 2226 2227 2228"/>
+      <Unknown index="1922" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 433 2226 2227 2228"/>
+      <Unknown index="1923" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 435 2226 2227 2228"/>
+      <Unknown index="1924" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 437 2226 2227 2228"/>
+      <Unknown index="1925" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 439 2226 2227 2228"/>
+      <Unknown index="1926" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1017 2226 2227 2228"/>
+      <Unknown index="1927" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1019 2226 2227 2228"/>
+      <Unknown index="1928" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1021 2226 2227 2228"/>
+      <Unknown index="1929" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1023 2226 2227 2228"/>
+      <Unknown index="1930" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1025 2226 2227 2228"/>
+      <Unknown index="1931" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1027 2226 2227 2228"/>
+      <Unknown index="1932" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1933" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1934" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1941" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 441 2226 2227 2228"/>
+      <Unknown index="1942" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 443 2226 2227 2228"/>
+      <Unknown index="1943" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 445 2226 2227 2228"/>
+      <Unknown index="1944" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 447 2226 2227 2228"/>
+      <Unknown index="1945" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 449 2226 2227 2228"/>
+      <Unknown index="1946" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 451 2226 2227 2228"/>
+      <Unknown index="1947" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1029 2226 2227 2228"/>
+      <Unknown index="1948" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1031 2226 2227 2228"/>
+      <Unknown index="1949" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1033 2226 2227 2228"/>
+      <Unknown index="1950" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1035 2226 2227 2228"/>
+      <Unknown index="1951" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1037 2226 2227 2228"/>
+      <Unknown index="1952" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1039 2226 2227 2228"/>
+      <Unknown index="1953" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1954" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1955" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1962" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 453 2226 2227 2228"/>
+      <Unknown index="1963" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 455 2226 2227 2228"/>
+      <Unknown index="1964" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 457 2226 2227 2228"/>
+      <Unknown index="1965" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 459 2226 2227 2228"/>
+      <Unknown index="1966" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 461 2226 2227 2228"/>
+      <Unknown index="1967" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 463 2226 2227 2228"/>
+      <Unknown index="1968" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1041 2226 2227 2228"/>
+      <Unknown index="1969" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1043 2226 2227 2228"/>
+      <Unknown index="1970" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1045 2226 2227 2228"/>
+      <Unknown index="1971" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1047 2226 2227 2228"/>
+      <Unknown index="1972" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1049 2226 2227 2228"/>
+      <Unknown index="1973" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1051 2226 2227 2228"/>
+      <Unknown index="1974" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1975" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1976" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1983" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 465 2226 2227 2228"/>
+      <Unknown index="1984" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 467 2226 2227 2228"/>
+      <Unknown index="1985" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 469 2226 2227 2228"/>
+      <Unknown index="1986" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 471 2226 2227 2228"/>
+      <Unknown index="1987" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 473 2226 2227 2228"/>
+      <Unknown index="1988" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 475 2226 2227 2228"/>
+      <Unknown index="1989" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1053 2226 2227 2228"/>
+      <Unknown index="1990" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1055 2226 2227 2228"/>
+      <Unknown index="1991" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1057 2226 2227 2228"/>
+      <Unknown index="1992" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1059 2226 2227 2228"/>
+      <Unknown index="1993" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1061 2226 2227 2228"/>
+      <Unknown index="1994" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1063 2226 2227 2228"/>
+      <Unknown index="1995" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1996" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="1997" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2004" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 477 2226 2227 2228"/>
+      <Unknown index="2005" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 479 2226 2227 2228"/>
+      <Unknown index="2006" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 481 2226 2227 2228"/>
+      <Unknown index="2007" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 483 2226 2227 2228"/>
+      <Unknown index="2008" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 485 2226 2227 2228"/>
+      <Unknown index="2009" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 487 2226 2227 2228"/>
+      <Unknown index="2010" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1065 2226 2227 2228"/>
+      <Unknown index="2011" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1067 2226 2227 2228"/>
+      <Unknown index="2012" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1069 2226 2227 2228"/>
+      <Unknown index="2013" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1071 2226 2227 2228"/>
+      <Unknown index="2014" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1073 2226 2227 2228"/>
+      <Unknown index="2015" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1075 2226 2227 2228"/>
+      <Unknown index="2016" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2017" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2018" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2025" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 489 2226 2227 2228"/>
+      <Unknown index="2026" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 491 2226 2227 2228"/>
+      <Unknown index="2027" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 493 2226 2227 2228"/>
+      <Unknown index="2028" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 495 2226 2227 2228"/>
+      <Unknown index="2029" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 497 2226 2227 2228"/>
+      <Unknown index="2030" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 499 2226 2227 2228"/>
+      <Unknown index="2031" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1077 2226 2227 2228"/>
+      <Unknown index="2032" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1079 2226 2227 2228"/>
+      <Unknown index="2033" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1081 2226 2227 2228"/>
+      <Unknown index="2034" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1083 2226 2227 2228"/>
+      <Unknown index="2035" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1085 2226 2227 2228"/>
+      <Unknown index="2036" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1087 2226 2227 2228"/>
+      <Unknown index="2037" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2038" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2039" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2046" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 501 2226 2227 2228"/>
+      <Unknown index="2047" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 503 2226 2227 2228"/>
+      <Unknown index="2048" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 505 2226 2227 2228"/>
+      <Unknown index="2049" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 507 2226 2227 2228"/>
+      <Unknown index="2050" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 509 2226 2227 2228"/>
+      <Unknown index="2051" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 511 2226 2227 2228"/>
+      <Unknown index="2052" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1089 2226 2227 2228"/>
+      <Unknown index="2053" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1091 2226 2227 2228"/>
+      <Unknown index="2054" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1093 2226 2227 2228"/>
+      <Unknown index="2055" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1095 2226 2227 2228"/>
+      <Unknown index="2056" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1097 2226 2227 2228"/>
+      <Unknown index="2057" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1099 2226 2227 2228"/>
+      <Unknown index="2058" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2059" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2060" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2067" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 513 2226 2227 2228"/>
+      <Unknown index="2068" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 515 2226 2227 2228"/>
+      <Unknown index="2069" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 517 2226 2227 2228"/>
+      <Unknown index="2070" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 519 2226 2227 2228"/>
+      <Unknown index="2071" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 521 2226 2227 2228"/>
+      <Unknown index="2072" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 523 2226 2227 2228"/>
+      <Unknown index="2073" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1101 2226 2227 2228"/>
+      <Unknown index="2074" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1103 2226 2227 2228"/>
+      <Unknown index="2075" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1105 2226 2227 2228"/>
+      <Unknown index="2076" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1107 2226 2227 2228"/>
+      <Unknown index="2077" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1109 2226 2227 2228"/>
+      <Unknown index="2078" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1111 2226 2227 2228"/>
+      <Unknown index="2079" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2080" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2081" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2088" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 525 2226 2227 2228"/>
+      <Unknown index="2089" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 527 2226 2227 2228"/>
+      <Unknown index="2090" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 529 2226 2227 2228"/>
+      <Unknown index="2091" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 531 2226 2227 2228"/>
+      <Unknown index="2092" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 533 2226 2227 2228"/>
+      <Unknown index="2093" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 535 2226 2227 2228"/>
+      <Unknown index="2094" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1113 2226 2227 2228"/>
+      <Unknown index="2095" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1115 2226 2227 2228"/>
+      <Unknown index="2096" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1117 2226 2227 2228"/>
+      <Unknown index="2097" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1119 2226 2227 2228"/>
+      <Unknown index="2098" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1121 2226 2227 2228"/>
+      <Unknown index="2099" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1123 2226 2227 2228"/>
+      <Unknown index="2100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 537 2226 2227 2228"/>
+      <Unknown index="2110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 539 2226 2227 2228"/>
+      <Unknown index="2111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 541 2226 2227 2228"/>
+      <Unknown index="2112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 543 2226 2227 2228"/>
+      <Unknown index="2113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 545 2226 2227 2228"/>
+      <Unknown index="2114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 547 2226 2227 2228"/>
+      <Unknown index="2115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1125 2226 2227 2228"/>
+      <Unknown index="2116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1127 2226 2227 2228"/>
+      <Unknown index="2117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1129 2226 2227 2228"/>
+      <Unknown index="2118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1131 2226 2227 2228"/>
+      <Unknown index="2119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1133 2226 2227 2228"/>
+      <Unknown index="2120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1135 2226 2227 2228"/>
+      <Unknown index="2121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 549 2226 2227 2228"/>
+      <Unknown index="2131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 551 2226 2227 2228"/>
+      <Unknown index="2132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 553 2226 2227 2228"/>
+      <Unknown index="2133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 555 2226 2227 2228"/>
+      <Unknown index="2134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 557 2226 2227 2228"/>
+      <Unknown index="2135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 559 2226 2227 2228"/>
+      <Unknown index="2136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1137 2226 2227 2228"/>
+      <Unknown index="2137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1139 2226 2227 2228"/>
+      <Unknown index="2138" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1141 2226 2227 2228"/>
+      <Unknown index="2139" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1143 2226 2227 2228"/>
+      <Unknown index="2140" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1145 2226 2227 2228"/>
+      <Unknown index="2141" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1147 2226 2227 2228"/>
+      <Unknown index="2142" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2143" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2144" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2151" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 561 2226 2227 2228"/>
+      <Unknown index="2152" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 563 2226 2227 2228"/>
+      <Unknown index="2153" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 565 2226 2227 2228"/>
+      <Unknown index="2154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 567 2226 2227 2228"/>
+      <Unknown index="2155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 569 2226 2227 2228"/>
+      <Unknown index="2156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 571 2226 2227 2228"/>
+      <Unknown index="2157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1149 2226 2227 2228"/>
+      <Unknown index="2158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1151 2226 2227 2228"/>
+      <Unknown index="2159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1153 2226 2227 2228"/>
+      <Unknown index="2160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1155 2226 2227 2228"/>
+      <Unknown index="2161" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1157 2226 2227 2228"/>
+      <Unknown index="2162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1159 2226 2227 2228"/>
+      <Unknown index="2163" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2165" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 573 2226 2227 2228"/>
+      <Unknown index="2173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 575 2226 2227 2228"/>
+      <Unknown index="2174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 577 2226 2227 2228"/>
+      <Unknown index="2175" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 579 2226 2227 2228"/>
+      <Unknown index="2176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 581 2226 2227 2228"/>
+      <Unknown index="2177" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 583 2226 2227 2228"/>
+      <Unknown index="2178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1161 2226 2227 2228"/>
+      <Unknown index="2179" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1163 2226 2227 2228"/>
+      <Unknown index="2180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1165 2226 2227 2228"/>
+      <Unknown index="2181" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1167 2226 2227 2228"/>
+      <Unknown index="2182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1169 2226 2227 2228"/>
+      <Unknown index="2183" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1171 2226 2227 2228"/>
+      <Unknown index="2184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2185" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2193" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 585 2226 2227 2228"/>
+      <Unknown index="2194" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 587 2226 2227 2228"/>
+      <Unknown index="2195" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 589 2226 2227 2228"/>
+      <Unknown index="2196" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 591 2226 2227 2228"/>
+      <Unknown index="2197" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 593 2226 2227 2228"/>
+      <Unknown index="2198" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 595 2226 2227 2228"/>
+      <Unknown index="2199" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1173 2226 2227 2228"/>
+      <Unknown index="2200" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1175 2226 2227 2228"/>
+      <Unknown index="2201" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1177 2226 2227 2228"/>
+      <Unknown index="2202" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1179 2226 2227 2228"/>
+      <Unknown index="2203" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1181 2226 2227 2228"/>
+      <Unknown index="2204" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1183 2226 2227 2228"/>
+      <Unknown index="2205" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2206" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2207" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 2226 2227 2228"/>
+      <Unknown index="2214" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 597 2226 2227 2228"/>
+      <Unknown index="2215" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 599 2226 2227 2228"/>
+      <Unknown index="2216" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 601 2226 2227 2228"/>
+      <Unknown index="2217" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 603 2226 2227 2228"/>
+      <Unknown index="2218" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 605 2226 2227 2228"/>
+      <Unknown index="2219" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 607 2226 2227 2228"/>
+      <Unknown index="2220" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1185 2226 2227 2228"/>
+      <Unknown index="2221" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1187 2226 2227 2228"/>
+      <Unknown index="2222" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1189 2226 2227 2228"/>
+      <Unknown index="2223" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1191 2226 2227 2228"/>
+      <Unknown index="2224" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1193 2226 2227 2228"/>
+      <Unknown index="2225" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 1195 2226 2227 2228"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
