@@ -127,6 +127,10 @@ struct Problem {
         for (int i = 0; i < n; ++i) {
           const double ef = 20 * std::log10(std::abs(resp.at(f.rows[o], input, f.omega[i]))) - f.mag_db(o, i);
           const double eh = 20 * std::log10(std::abs(resp.at(h.rows[o], input, h.omega[i]))) - h.mag_db(o, i);
+          // Lines whose noise exceeds 0.1 (SNR below 10) are left out: there the log of the
+          // noise floor is biased (an anti-resonance filled by noise reads high), and the bias,
+          // common to neighbouring lines, would count as model error.
+          if (f.sigma(o, i) > 0.1 || h.sigma(o, i) > 0.1) continue;
           const double w = 1.0 / (f.sigma(o, i) * h.sigma(o, i));
           sum += w * ef * eh;
           weight += w;

@@ -545,7 +545,7 @@ TEST(BadInput, OutOfRangeOptionsAreCommandLineErrors) {
       {"frf", {"--resolution", "0"}, "--resolution must be positive and finite, got 0 Hz"},
       {"frf", {"--resolution", "-0.1"}, "--resolution must be positive and finite, got -0\\.1 Hz"},
       {"frf", {"--resolution", "1e-9"}, "more than 1e6 lines: raise --resolution"},
-      {"frf", {"--method", "sweep"}, "--method: sweep not in \\{analytic\\}"},
+      {"frf", {"--method", "impulse"}, "--method: impulse not in \\{analytic,sweep\\}"},
   };
   for (const Row& row : rows) {
     const auto it = std::find_if(commands().begin(), commands().end(),
