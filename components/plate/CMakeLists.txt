@@ -44,10 +44,13 @@ add_custom_target(cb_plate_resource DEPENDS ${MOWERSIM_PLATE_RESOURCE}/metadata.
 # (fmus/CMakeLists.txt). 3 mm plate lying on the rails' top face (mid-surface 1.5 mm above
 # it), with the default 30 fixed-interface modes and with 60 (the vehicle's plate-mode
 # convergence).
-set(MOWERSIM_PLATE_VARIANTS
-  "CraigBamptonPlate3mm|--thickness,0.003,--z,0.3515"
-  "CraigBamptonPlate3mm60|--thickness,0.003,--z,0.3515,--modes,60"
-  CACHE INTERNAL "")
+# The 60-mode plate serves only the vehicle's plate-mode convergence test (Release component
+# tests): the sanitizer stage does not build it (its reduction costs minutes under ASan).
+set(MOWERSIM_PLATE_VARIANTS "CraigBamptonPlate3mm|--thickness,0.003,--z,0.3515")
+if(MOWERSIM_COMPONENT_TESTS)
+  list(APPEND MOWERSIM_PLATE_VARIANTS "CraigBamptonPlate3mm60|--thickness,0.003,--z,0.3515,--modes,60")
+endif()
+set(MOWERSIM_PLATE_VARIANTS "${MOWERSIM_PLATE_VARIANTS}" CACHE INTERNAL "")
 foreach(variant ${MOWERSIM_PLATE_VARIANTS})
   string(REPLACE "|" ";" parts "${variant}")
   list(GET parts 0 name)
