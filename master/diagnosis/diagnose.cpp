@@ -11,8 +11,6 @@ namespace mowersim::diagnosis {
 
 namespace {
 
-// A sigma that marks a line left out (none is, today; kept for weights of zero).
-constexpr double kUnused = 1e30;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -148,7 +146,6 @@ struct Problem {
       if (b.level != level) resp = response(causes, p, b.level), level = b.level;
       for (int o = 0; o < static_cast<int>(b.rows.size()); ++o) {
         for (int i = 0; i < static_cast<int>(b.omega.size()); ++i) {
-          if (b.sigma(o, i) >= kUnused) continue;
           const double e = 20 * std::log10(std::abs(resp.at(b.rows[o], input, b.omega[i]))) - b.mag_db(o, i);
           const double w = 1.0 / (b.sigma(o, i) * b.sigma(o, i));
           sum += w * e * e;
@@ -358,9 +355,7 @@ Diagnosis diagnose(const system::SystemSpec& spec, const coupling::Descriptor& d
   }
   const int M = static_cast<int>(out.library.size());
   const Eigen::VectorXd r0 = pb.residual(pb.fit, {}, {});
-  int N = 0;
-  for (const auto& b : pb.fit)
-    for (int i = 0; i < b.sigma.size(); ++i) N += b.sigma.data()[i] < kUnused ? 2 : 0;
+  const int N = static_cast<int>(r0.size());
   out.num_fit_points = N;
   for (const auto& b : pb.held) out.num_heldout_points += 2 * static_cast<int>(b.log_h.size());
   out.chi2_baseline = r0.squaredNorm();
@@ -373,7 +368,7 @@ Diagnosis diagnose(const system::SystemSpec& spec, const coupling::Descriptor& d
     int count = 0;
     for (const auto& b : pb.held)
       for (int i = 0; i < b.sigma.size(); ++i)
-        if (b.sigma.data()[i] < kUnused) weight += 1.0 / (b.sigma.data()[i] * b.sigma.data()[i]), ++count;
+        weight += 1.0 / (b.sigma.data()[i] * b.sigma.data()[i]), ++count;
     out.noise_db = count ? 20 / std::log(10.0) * std::sqrt(count / weight) : 0.0;
   }
   // The noise estimate's own error, measured on the baseline's residual: chi^2 differences are
