@@ -54,15 +54,21 @@ endif()
 # entry keeps only the user's counts; the normal variable of the same name, seen by fmus/, adds
 # the tests' ones.
 set(MOWERSIM_EXTRA_BEAM_ELEMENTS "" CACHE STRING "Element counts of extra TimoshenkoBeam FMUs")
+set(MOWERSIM_EXTRA_LUMPED_BEAM_ELEMENTS "" CACHE STRING
+    "Element counts of extra TimoshenkoBeamLumped FMUs (the MTR 122's convergence variants)")
 set(MOWERSIM_TEST_BEAM_ELEMENTS 6)
+set(MOWERSIM_TEST_LUMPED_BEAM_ELEMENTS "")
 if(MOWERSIM_COMPONENT_TESTS)
   # The MTR 122 convergence test (tests/vehicle) compares 48 with 96 elements per longeron.
-  list(APPEND MOWERSIM_TEST_BEAM_ELEMENTS 96)
+  list(APPEND MOWERSIM_TEST_LUMPED_BEAM_ELEMENTS 96)
 endif()
 if(MOWERSIM_TESTS)
   set(beam_elements ${MOWERSIM_EXTRA_BEAM_ELEMENTS} ${MOWERSIM_TEST_BEAM_ELEMENTS})
   list(REMOVE_DUPLICATES beam_elements)
   set(MOWERSIM_EXTRA_BEAM_ELEMENTS ${beam_elements})
+  set(beam_elements ${MOWERSIM_EXTRA_LUMPED_BEAM_ELEMENTS} ${MOWERSIM_TEST_LUMPED_BEAM_ELEMENTS})
+  list(REMOVE_DUPLICATES beam_elements)
+  set(MOWERSIM_EXTRA_LUMPED_BEAM_ELEMENTS ${beam_elements})
 endif()
 
 add_subdirectory(components)

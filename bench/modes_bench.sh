@@ -2,7 +2,7 @@
 # Wall time and peak memory of `mowersim modes` on the MTR 122 (FMU loading included), one
 # process per run, for 48, 96, 192 and 480 elements per longeron, and the dense check in the
 # same run (docs/benchmarks.md). Each variant needs its beam FMU: configure with
-#   -DMOWERSIM_EXTRA_BEAM_ELEMENTS="96;192;480"
+#   -DMOWERSIM_EXTRA_LUMPED_BEAM_ELEMENTS="96;192;480"
 # (variants whose FMU is missing are reported and skipped). Usage: bench/modes_bench.sh [BUILD]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,10 +21,10 @@ run() {  # run LABEL ARGS...: prints wall seconds and peak RSS of one mowersim p
     "$modes" "$(grep '^time:' "$out/log" | sed 's/^time: //')"
 }
 for n in 48 96 192 480; do
-  ssd=vehicles/mtr122/mtr122.ssd fmu=TimoshenkoBeam
-  if [ "$n" != 48 ]; then ssd=vehicles/mtr122/mtr122_e$n.ssd fmu=TimoshenkoBeam$n; fi
+  ssd=vehicles/mtr122/mtr122.ssd fmu=TimoshenkoBeamLumped
+  if [ "$n" != 48 ]; then ssd=vehicles/mtr122/mtr122_e$n.ssd fmu=TimoshenkoBeamLumped$n; fi
   if [ ! -f "$build/fmus/$fmu.fmu" ]; then
-    echo "$n elements per longeron: $build/fmus/$fmu.fmu not built (-DMOWERSIM_EXTRA_BEAM_ELEMENTS)"
+    echo "$n elements per longeron: $build/fmus/$fmu.fmu not built (-DMOWERSIM_EXTRA_LUMPED_BEAM_ELEMENTS)"
     continue
   fi
   run "sparse, $n elements per longeron" "$ssd" --fmax 50

@@ -350,7 +350,9 @@ int modes(const ModesOptions& o) {
   nlohmann::json j = modes_json(spec, s, o.fmax_hz);
   if (o.dense) {
     const auto t = Clock::now();
-    const auto dense = coupling::compute_modes(s.descriptor);
+    coupling::SparseModalOptions dense_options;
+    dense_options.fmax_hz = o.fmax_hz;
+    const auto dense = coupling::dense_modes(s.descriptor, dense_options);
     const double dense_s = since(t);
     double worst_rel = 0.0;
     int compared = 0;

@@ -100,6 +100,30 @@ Descriptor linearize(Assembly& assembly, double t, const Eigen::VectorXd& x,
   return d;
 }
 
+void balance(Eigen::MatrixXd& a, Eigen::VectorXd& scale) {
+  // A diagonal similarity D^-1 A D in powers of 2 (Parlett and Reinsch, as LAPACK's gebal).
+  scale = Eigen::VectorXd::Ones(a.rows());
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 0; i < a.rows(); ++i) {
+      const double c = a.col(i).cwiseAbs().sum() - std::abs(a(i, i));
+      const double r = a.row(i).cwiseAbs().sum() - std::abs(a(i, i));
+      if (c == 0.0 || r == 0.0) continue;
+      double f = 1.0;
+      const double total = c + r;
+      double cc = c, rr = r;
+      while (cc < rr / 2) cc *= 2, rr /= 2, f *= 2;
+      while (cc >= rr * 2) cc /= 2, rr *= 2, f /= 2;
+      if ((cc + rr) < 0.95 * total) {
+        changed = true;
+        scale[i] *= f;
+        a.row(i) /= f;
+        a.col(i) *= f;
+      }
+    }
+  }
+}
+
 std::vector<Mode> compute_modes(const Descriptor& d, ModalOptions options) {
   const int n = d.num_states, m = d.num_multipliers;
   const Eigen::MatrixXd az = Eigen::MatrixXd(d.a);
@@ -140,30 +164,11 @@ std::vector<Mode> compute_modes(const Descriptor& d, ModalOptions options) {
     lambda_of = Eigen::MatrixXd::Zero(0, n);
   }
   Eigen::MatrixXd ar = basis.transpose() * proj * basis;
-  // Balance first (a diagonal similarity D^-1 A D in powers of 2, Parlett and Reinsch, as
-  // LAPACK's gebal): the rows of light beam nodes carry K / m ~ 1e12 next to unit rows, and
+  // Balance first: the rows of light beam nodes carry K / m ~ 1e12 next to unit rows, and
   // unbalanced the eigenvalues of the low modes lost about 6 digits (3e-6 relative against the
   // sparse solver, whose residuals were 1e-12).
-  Eigen::VectorXd dscale = Eigen::VectorXd::Ones(ar.rows());
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (int i = 0; i < ar.rows(); ++i) {
-      const double c = ar.col(i).cwiseAbs().sum() - std::abs(ar(i, i));
-      const double r = ar.row(i).cwiseAbs().sum() - std::abs(ar(i, i));
-      if (c == 0.0 || r == 0.0) continue;
-      double f = 1.0;
-      const double total = c + r;
-      double cc = c, rr = r;
-      while (cc < rr / 2) cc *= 2, rr /= 2, f *= 2;
-      while (cc >= rr * 2) cc /= 2, rr *= 2, f /= 2;
-      if ((cc + rr) < 0.95 * total) {
-        changed = true;
-        dscale[i] *= f;
-        ar.row(i) /= f;
-        ar.col(i) *= f;
-      }
-    }
-  }
+  Eigen::VectorXd dscale;
+  balance(ar, dscale);
   Eigen::EigenSolver<Eigen::MatrixXd> es(ar);
   if (es.info() != Eigen::Success) throw std::runtime_error("modes: eigen solver failed");
   const Eigen::VectorXcd ev = es.eigenvalues();

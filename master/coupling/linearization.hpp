@@ -54,6 +54,10 @@ struct ModalOptions {
   double zero_tolerance = 1e-7;
 };
 
+// Balances a square matrix in place by a diagonal similarity in powers of 2, D^-1 A D
+// (Parlett and Reinsch): `scale` is D, so A's eigenvectors are D times those of the result.
+void balance(Eigen::MatrixXd& a, Eigen::VectorXd& scale);
+
 // Modes sorted by |s|: complex pairs once (Im s > 0), real eigenvalues (zero modes, overdamped)
 // each. Throws std::runtime_error if the descriptor is not mechanical in the sense used
 // (Dp W != 0 or Dp A_x W-consistent velocity constraints missing) or the constraint forces are

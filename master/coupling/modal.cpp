@@ -158,8 +158,51 @@ std::vector<Mode> sparse_modes(const Descriptor& d, SparseModalOptions o, Sparse
       });
       return out;
     }
-    nev = std::min(2 * nev, finite - 2);
+    // Not simply doubled: past the band there may be a cluster (stiffness-proportional damping
+    // sends every high element mode's slow root to -1/beta), and asking for eigenvalues deep in
+    // it makes the Arnoldi restart hundreds of times (55 s instead of 0.8 s for the MTR 122 to
+    // 400 Hz). The count inside a radius grows about in proportion to it here, so ask for the
+    // count the band needs by that rule, with a 20 % margin (docs/modes.md).
+    const double needed = nev * (band + std::abs(o.shift)) / farthest;
+    const int next = std::clamp(static_cast<int>(std::ceil(1.2 * needed)) + 4, nev + 10, 2 * nev);
+    nev = std::min(next, finite - 2);
   }
+}
+
+std::vector<Mode> dense_modes(const Descriptor& d, SparseModalOptions o) {
+  const int size = static_cast<int>(d.a.rows());
+  if (size == 0) return {};
+  if (!(o.fmax_hz > 0.0)) throw std::runtime_error("modes: fmax must be positive");
+  if (!(o.shift < 0.0)) throw std::runtime_error("modes: the shift must be negative (left of the imaginary axis)");
+  const double band = 2 * std::numbers::pi * o.fmax_hz;
+  // The same pencil and shift as sparse_modes, by other algorithms: a dense LU with partial
+  // pivoting of the equilibrated A - sigma E, the operator (A - sigma E)^-1 E formed densely,
+  // balanced, and all its eigenvalues by Eigen's real Schur form (docs/modes.md).
+  const SparseMatrix k = d.a - o.shift * d.e;
+  const Scaled scaled = equilibrate(k);
+  const double scaled_norm = SparseMatrix(scaled.dr.asDiagonal() * d.a * scaled.dc.asDiagonal()).norm();
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Eigen::MatrixXd(scaled.m));
+  // (A - sigma E)^-1 E = Dc (Dr K Dc)^-1 Dr E
+  Eigen::MatrixXd op = scaled.dc.asDiagonal() * lu.solve(Eigen::MatrixXd(scaled.dr.asDiagonal() * d.e));
+  if (!op.allFinite()) throw std::runtime_error("modes: the dense LU of A - sigma E failed (singular at the shift)");
+  Eigen::VectorXd dscale;
+  balance(op, dscale);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(op);
+  if (es.info() != Eigen::Success) throw std::runtime_error("modes: the dense eigen-solution did not converge");
+  const Eigen::VectorXcd nu = es.eigenvalues();
+  std::vector<Mode> out;
+  for (int i = 0; i < nu.size(); ++i) {
+    if (std::abs(nu[i]) * (band + std::abs(o.shift)) < 1.0) continue;  // beyond the band (or infinite)
+    const Complex s = o.shift + 1.0 / nu[i];
+    if (std::abs(s) > band) continue;
+    if (s.imag() < -o.zero_tolerance) continue;  // the conjugate is kept
+    const Eigen::VectorXcd z = dscale.cast<Complex>().asDiagonal() * es.eigenvectors().col(i);
+    out.push_back(make_mode(d, s, z, scaled, scaled_norm, o.zero_tolerance));
+  }
+  std::sort(out.begin(), out.end(), [](const Mode& a, const Mode& b) {
+    return std::abs(a.eigenvalue) < std::abs(b.eigenvalue);
+  });
+  return out;
 }
 
 struct ShiftedPencilSolver::Impl {

@@ -4,7 +4,8 @@
 //  - shapes at every port of every component (the port motion rows of the linearization);
 //  - mode names from the shapes (rigid, roll, heave, pitch, bending, torsion, local modes);
 //  - MAC between two shape sets.
-// compute_modes (linearization.hpp) is the dense reference (`--dense`).
+// dense_modes is the dense check (`--dense`); compute_modes (linearization.hpp) solves the
+// constrained ODE on the constraints' null space, densely.
 #pragma once
 
 #include <Eigen/Core>
@@ -22,7 +23,7 @@ struct SparseModalOptions {
   // Real shift (1/s), left of the imaginary axis so that the zero (rigid-body) eigenvalues are
   // not at the shift: the LU of A - sigma E stays regular.
   double shift = -2.0;
-  int initial_count = 40;  // eigenvalues asked first; doubled until the band is covered
+  int initial_count = 40;  // eigenvalues asked first; grown until the band is covered (docs/modes.md)
   double tolerance = 1e-12;  // Arnoldi (Ritz) tolerance
   double zero_tolerance = 1e-2;  // |s| (1/s) below this: a zero (rigid-body) mode (0.0016 Hz)
 };
@@ -36,6 +37,11 @@ struct SparseModalStats {
 // residual on the full pencil. Throws std::runtime_error if the factorization or Arnoldi fails.
 std::vector<Mode> sparse_modes(const Descriptor& d, SparseModalOptions options = {},
                                SparseModalStats* stats = nullptr);
+
+// The dense check of sparse_modes (`modes --dense`): the same band of the same pencil with the
+// same shift, from a dense LU of A - sigma E and all eigenvalues of the dense operator
+// (A - sigma E)^-1 E (balanced; Eigen's EigenSolver). O(n^3): for checks, not for use.
+std::vector<Mode> dense_modes(const Descriptor& d, SparseModalOptions options = {});
 
 // Residual of any eigenpair (s, z) on the equilibrated pencil, as Mode::residual of
 // sparse_modes: |Dr (A - s E) z| / (|Dr A Dc|_F |Dc^-1 z|), Dr and Dc the row and column

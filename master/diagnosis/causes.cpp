@@ -325,7 +325,7 @@ std::vector<Cause> cause_library(const system::SystemSpec& spec, const Descripto
   if (wanted("structural_damping")) {
     for (const auto& c : spec.components) {
       const std::string model_name = fmu_model(c);
-      if (model_name != "TimoshenkoBeam" && model_name != "CraigBamptonPlate" &&
+      if (model_name.rfind("TimoshenkoBeam", 0) != 0 && model_name.rfind("CraigBamptonPlate", 0) != 0 &&
           !has_parameter(spec, c.name, "rayleigh_beta"))
         continue;
       const std::string q = c.name + ".q.", v = c.name + ".v.";

@@ -81,26 +81,23 @@ TEST(Mtr122, TableTwoModesInThePapersOrderNearTheFeColumn) {
 
 TEST(Mtr122, SparseModesEqualTheDenseSolver) {
   const ModalSolution s = solve("mtr122.ssd");
-  const auto dense = coupling::compute_modes(s.descriptor);
+  // The dense check: the same pencil by a dense LU and all eigenvalues of the dense
+  // shift-invert operator (Eigen's real Schur form), not by a sparse LU and Arnoldi.
+  coupling::SparseModalOptions o;
+  o.fmax_hz = 50.0;
+  const auto dense = coupling::dense_modes(s.descriptor, o);
   std::vector<double> d;
   for (const auto& m : dense) {
-    if (!m.rigid && m.natural_frequency_hz > 0.5 && m.natural_frequency_hz <= 50.0) {
-      d.push_back(m.natural_frequency_hz);
-      // The dense pairs' own residual, by the sparse pairs' measure: 1e-7 .. 1.3e-5 measured
-      // (roll the worst), against 1e-12 for the sparse pairs.
-      EXPECT_LT(coupling::pencil_residual(s.descriptor, m.eigenvalue, m.shape), 1e-4);
-    }
+    if (m.rigid) continue;
+    d.push_back(m.natural_frequency_hz);
+    EXPECT_LT(m.residual, 1e-10) << m.natural_frequency_hz << " Hz";
   }
   std::vector<double> sp;
   for (const auto& m : s.modes) if (!m.mode.rigid) sp.push_back(m.mode.natural_frequency_hz);
   ASSERT_EQ(sp.size(), d.size());
-  // The dense reference (null space of the constraints by an SVD of the unscaled constraint
-  // Jacobian, then Eigen's EigenSolver) loses digits on this system: its residuals are 1e-7 to
-  // 1e-5, the sparse ones 1e-12, and the two differ by up to 3.8e-4 (roll). On the flexible
-  // example they agree to 3e-7 (tests/coupling/modal_test.cpp). The bound here is the dense
-  // reference's accuracy, not the 1e-6 (docs/modes.md).
   for (const auto& m : s.modes) EXPECT_LT(m.mode.residual, 1e-10) << m.name.name;
-  for (std::size_t i = 0; i < d.size(); ++i) EXPECT_NEAR(sp[i], d[i], 1e-3 * d[i]) << "mode " << i;
+  // The bound: 1e-6 relative in frequency, every mode of the band.
+  for (std::size_t i = 0; i < d.size(); ++i) EXPECT_NEAR(sp[i], d[i], 1e-6 * d[i]) << "mode " << i;
 }
 
 // Largest relative change of the six Table 2 modes between two models (matched by name).

@@ -139,7 +139,9 @@ def main():
         stem += f"_p{PLATE_MODES}"
     if STATIONS_ON_48 and ELEMENTS != 48:
         stem += "_s48"
-    beam_fmu = "TimoshenkoBeam" if ELEMENTS == 48 else f"TimoshenkoBeam{ELEMENTS}"
+    # The lumped mass with its sparse Jacobian (docs/beam.md: 4.7e-5 on the modes below 50 Hz,
+    # a third of the modal time and half the memory of the consistent mass; docs/decisions.md).
+    beam_fmu = "TimoshenkoBeamLumped" + ("" if ELEMENTS == 48 else str(ELEMENTS))
     # The plate FMUs of this vehicle: components/plate/CMakeLists.txt, MOWERSIM_PLATE_VARIANTS.
     plate_fmu = "CraigBamptonPlate3mm" + ("" if PLATE_MODES == 30 else str(PLATE_MODES))
     ssv, joints = [], []
