@@ -12,6 +12,13 @@ foreach(lib cvode sunlinsoldense sunmatrixdense nvecserial generic)
 endforeach()
 target_link_libraries(mowersim_fmi_runtime PUBLIC mowersim_core ${sundials_static})
 
+# What every FMU shares, compiled once: the exported fmi2* functions and the describe tool's
+# main (neither depends on an FMU's definitions; the binding is what differs).
+add_library(mowersim_fmi_export OBJECT adapter/fmi2_export.cpp)
+target_link_libraries(mowersim_fmi_export PRIVATE mowersim_fmi_runtime)
+add_library(mowersim_fmi_describe_main OBJECT adapter/describe_main.cpp)
+target_link_libraries(mowersim_fmi_describe_main PRIVATE mowersim_fmi_description)
+
 set(MOWERSIM_FMU_NAMES "" CACHE INTERNAL "")
 set(MOWERSIM_DESCRIBED_FMUS "" CACHE INTERNAL "")
 
@@ -23,9 +30,12 @@ function(mowersim_add_fmu NAME)
   set(stage ${MOWERSIM_FMU_DIR}/${NAME})
   set(guid_cpp ${CMAKE_CURRENT_BINARY_DIR}/${NAME}_guid.cpp)
 
-  add_executable(${NAME}_describe adapter/describe_main.cpp ${ARG_BINDING})
+  # The binding, compiled once (position-independent) for the describe tool and the FMU.
+  add_library(${NAME}_binding OBJECT ${ARG_BINDING})
+  target_link_libraries(${NAME}_binding PRIVATE mowersim_fmi_description ${ARG_LIBS})
+  target_compile_definitions(${NAME}_binding PRIVATE ${ARG_DEFINITIONS})
+  add_executable(${NAME}_describe $<TARGET_OBJECTS:mowersim_fmi_describe_main> $<TARGET_OBJECTS:${NAME}_binding>)
   target_link_libraries(${NAME}_describe PRIVATE mowersim_fmi_description ${ARG_LIBS})
-  target_compile_definitions(${NAME}_describe PRIVATE ${ARG_DEFINITIONS})
   set_target_properties(${NAME}_describe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tools)
   add_custom_command(
     OUTPUT ${stage}/modelDescription.xml ${guid_cpp}
@@ -34,7 +44,7 @@ function(mowersim_add_fmu NAME)
     DEPENDS ${NAME}_describe ${ARG_RESOURCES_DEPENDS}
     COMMENT "Describing FMU ${NAME}")
 
-  add_library(${NAME} SHARED adapter/fmi2_export.cpp ${ARG_BINDING} ${guid_cpp})
+  add_library(${NAME} SHARED $<TARGET_OBJECTS:mowersim_fmi_export> $<TARGET_OBJECTS:${NAME}_binding> ${guid_cpp})
   target_link_libraries(${NAME} PRIVATE mowersim_fmi_runtime ${ARG_LIBS})
   target_compile_definitions(${NAME} PRIVATE ${ARG_DEFINITIONS})
   set_target_properties(${NAME} PROPERTIES PREFIX "" OUTPUT_NAME ${NAME}
@@ -101,6 +111,15 @@ set(MOWERSIM_EXTRA_BEAM_ELEMENTS "" CACHE STRING "Element counts of extra Timosh
 foreach(n ${MOWERSIM_EXTRA_BEAM_ELEMENTS})
   mowersim_add_fmu(TimoshenkoBeam${n} BINDING bindings/timoshenko_beam.cpp LIBS mowersim_beam
     DEFINITIONS MOWERSIM_BEAM_ELEMENTS=${n} MOWERSIM_BEAM_IDENTIFIER="TimoshenkoBeam${n}"
+    NO_DESCRIPTION_CHECK)
+endforeach()
+# The same with the lumped mass and its sparse pattern, as the MTR 122 uses it:
+# -DMOWERSIM_EXTRA_LUMPED_BEAM_ELEMENTS="96;192;480" builds TimoshenkoBeamLumped96.fmu and so on
+# (the vehicle's convergence variants, vehicles/mtr122/mtr122_eN.ssd, and bench/modes_bench.sh).
+foreach(n ${MOWERSIM_EXTRA_LUMPED_BEAM_ELEMENTS})
+  mowersim_add_fmu(TimoshenkoBeamLumped${n} BINDING bindings/timoshenko_beam.cpp LIBS mowersim_beam
+    DEFINITIONS MOWERSIM_BEAM_ELEMENTS=${n} MOWERSIM_BEAM_SPARSE=1
+                MOWERSIM_BEAM_IDENTIFIER="TimoshenkoBeamLumped${n}"
     NO_DESCRIPTION_CHECK)
 endforeach()
 
