@@ -19,7 +19,23 @@ if(MOWERSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr,alignment,null
                       -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen picks its allocator by __SANITIZE_ADDRESS__ (Memory.h): instrumented files would use
+  # its hand-made aligned malloc, the numeric kernels below (not instrumented) plain malloc, and
+  # a vector allocated in one and freed in the other is a heap error. One allocator for all.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=0)
 endif()
+# mowersim_numeric_kernel(<source>...): in the sanitizer build, these sources are compiled
+# without instrumentation (still at -O1 and without NDEBUG, so Eigen's index assertions stay).
+# They are the numeric kernels, which only see data that the instrumented readers, checks and
+# FMU calls produced; instrumenting them cost 40 % of their compile time and most of the
+# sanitizer stage's (docs/decisions.md, "Sanitizer stage"). Call it in the folder that adds the
+# sources (source properties are per folder).
+function(mowersim_numeric_kernel)
+  if(MOWERSIM_SANITIZE)
+    set_source_files_properties(${ARGN} DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                                PROPERTIES COMPILE_OPTIONS -fno-sanitize=all)
+  endif()
+endfunction()
 # Fuzz targets (fuzz/, docs/hardening.md): clang's libFuzzer with ASan and UBSan, in a build
 # folder of its own (scripts/fuzz uses build-fuzz/).
 option(MOWERSIM_FUZZ "Build the libFuzzer targets of the readers (clang only)" OFF)

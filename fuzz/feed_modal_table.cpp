@@ -2,7 +2,7 @@
 // --reference` and `mowersim calibrate --targets` read it (cli::read_modal_table, called as it
 // is). Its reader refuses with std::runtime_error.
 #include "fuzz/target.hpp"
-#include "master/cli/modes_command.hpp"
+#include "master/cli/modal_table.hpp"
 
 namespace mowersim::fuzz {
 namespace {

@@ -1,7 +1,8 @@
 // What a fuzz target is made of (fuzz/feed.hpp feeds them). The targets whose readers need
-// libraries the others do not (feed_uff58.cpp: the UFF reader; feed_modal_table.cpp: the CLI)
+// code the others do not (feed_uff58.cpp: the UFF reader; feed_modal_table.cpp: the modal
+// table reader; feed_measured_csv.cpp: the measured-data reader)
 // are in files of their own, linked only into their fuzz executable and the regression test,
-// and register themselves with a Registration. So fuzz_ssd does not wait for the CLI to build
+// and register themselves with a Registration. So no fuzz target waits for the CLI to build
 // under ASan.
 #pragma once
 

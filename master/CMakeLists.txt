@@ -4,7 +4,8 @@ add_library(mowersim_import STATIC
   import/temp_dir.cpp import/archive.cpp import/model_description.cpp import/fmu.cpp)
 target_link_libraries(mowersim_import PUBLIC pugixml::pugixml PkgConfig::LIBZIP ${CMAKE_DL_LIBS})
 
-add_library(mowersim_analysis STATIC analysis/free_decay.cpp analysis/modal_id.cpp io/atomic_file.cpp)
+add_library(mowersim_analysis STATIC analysis/free_decay.cpp analysis/modal_id.cpp analysis/frf_quantity.cpp
+  io/atomic_file.cpp)
 target_link_libraries(mowersim_analysis PUBLIC Eigen3::Eigen)
 target_include_directories(mowersim_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 
@@ -27,7 +28,7 @@ configure_file(report/assets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cp
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp PROPERTIES OBJECT_DEPENDS "${report_assets}")
 
 add_library(mowersim_cli STATIC cli/command_line.cpp cli/checks.cpp cli/demo.cpp cli/commands.cpp
-  cli/info.cpp cli/modes_command.cpp cli/report_command.cpp report/report.cpp
+  cli/info.cpp cli/modal_table.cpp cli/modes_command.cpp cli/report_command.cpp report/report.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp)
 target_link_libraries(mowersim_cli PUBLIC mowersim_import mowersim_analysis mowersim_system mowersim_coupling
   mowersim_frf CLI11::CLI11)
@@ -58,3 +59,8 @@ target_link_libraries(mowersim_diagnosis PUBLIC mowersim_frf mowersim_system pug
 # `diagnose` and `synthesize` (master/cli/diagnose_command.hpp).
 add_library(mowersim_diagnose_cli STATIC cli/diagnose_command.cpp)
 target_link_libraries(mowersim_diagnose_cli PUBLIC mowersim_diagnosis mowersim_cli CLI11::CLI11)
+
+# Numeric kernels, compiled without instrumentation in the sanitizer build (the readers and
+# the CLI around them keep it): root CMakeLists.txt, mowersim_numeric_kernel.
+mowersim_numeric_kernel(analysis/free_decay.cpp analysis/modal_id.cpp analysis/frf.cpp analysis/h1.cpp
+  diagnosis/modal_model.cpp diagnosis/causes.cpp)

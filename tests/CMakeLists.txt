@@ -1,3 +1,8 @@
+# In the sanitizer build the test code itself is not instrumented: the code under test is
+# (except its numeric kernels, root CMakeLists.txt); the tests link the sanitizer runtime.
+if(MOWERSIM_SANITIZE)
+  add_compile_options(-fno-sanitize=all)
+endif()
 add_subdirectory(core)
 add_subdirectory(fmus)
 if(MOWERSIM_COMPONENT_TESTS)

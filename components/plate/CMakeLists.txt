@@ -26,6 +26,7 @@ add_library(mowersim_plate STATIC
   craig_bampton.cpp
   plate_model.cpp
 )
+mowersim_numeric_kernel(shell.cpp mesh.cpp assembly.cpp modes.cpp craig_bampton.cpp)
 target_include_directories(mowersim_plate PUBLIC /usr/include/suitesparse ${SPECTRA_INCLUDE_DIR})
 target_link_libraries(mowersim_plate PUBLIC mowersim_plate_resource Eigen3::Eigen
   nlohmann_json::nlohmann_json ${CHOLMOD_LIB})

@@ -13,38 +13,6 @@ using Complex = std::complex<double>;
 using ComplexSparse = Eigen::SparseMatrix<Complex>;
 }  // namespace
 
-FrfQuantity frf_quantity(const std::string& text) {
-  if (text == "receptance") return FrfQuantity::receptance;
-  if (text == "mobility") return FrfQuantity::mobility;
-  if (text == "accelerance") return FrfQuantity::accelerance;
-  throw std::invalid_argument("FRF quantity must be receptance, mobility or accelerance, got '" +
-                              text + "'");
-}
-
-std::string to_string(FrfQuantity q) {
-  switch (q) {
-    case FrfQuantity::receptance:
-      return "receptance";
-    case FrfQuantity::mobility:
-      return "mobility";
-    case FrfQuantity::accelerance:
-      return "accelerance";
-  }
-  return "";
-}
-
-std::string frf_unit(FrfQuantity q) {
-  switch (q) {
-    case FrfQuantity::receptance:
-      return "m/N";
-    case FrfQuantity::mobility:
-      return "m/s/N";
-    case FrfQuantity::accelerance:
-      return "m/s2/N";
-  }
-  return "";
-}
-
 std::vector<std::complex<double>> FrfSet::curve(int output, int input) const {
   std::vector<std::complex<double>> c;
   c.reserve(h.size());

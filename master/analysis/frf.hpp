@@ -12,11 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "master/analysis/frf_quantity.hpp"
 #include "master/coupling/linearization.hpp"
 
 namespace mowersim::analysis {
-
-enum class FrfQuantity { receptance, mobility, accelerance };
 
 // How each line is solved.
 // sparse_lu: jw E - A of the whole descriptor (multipliers included), Eigen SparseLU, pattern
@@ -28,11 +27,6 @@ enum class FrfQuantity { receptance, mobility, accelerance };
 //   (jw I - H) with adjacent-row pivoting. Needs a mechanical descriptor (throws otherwise).
 enum class FrfSolver { sparse_lu, hessenberg };
 
-// "receptance", "mobility", "accelerance"; throws std::invalid_argument naming the text.
-FrfQuantity frf_quantity(const std::string& text);
-std::string to_string(FrfQuantity q);
-// Unit of the quantity per newton of input: "m/N", "m/s/N", "m/s2/N".
-std::string frf_unit(FrfQuantity q);
 
 struct FrfSet {
   FrfQuantity quantity = FrfQuantity::receptance;

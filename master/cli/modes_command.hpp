@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "master/cli/modal_table.hpp"
 #include "master/coupling/modal.hpp"
 #include "master/system/system_spec.hpp"
 
@@ -60,14 +61,6 @@ struct CalibrateOptions {
 int calibrate(const CalibrateOptions& options);
 void add_calibrate_command(CLI::App& app, CalibrateOptions& options, CLI::App*& command);
 
-// Reads a modal table: CSV with a header `mode,<a>,<b>...`; columns ending in `_hz` are
-// frequencies. Throws std::runtime_error naming file and line.
-struct ModalTable {
-  std::vector<std::string> columns;  // after `mode`
-  std::vector<std::string> modes;
-  std::vector<std::vector<double>> values;  // [row][column]
-};
-ModalTable read_modal_table(const std::filesystem::path& file);
 
 // Pairs each reference mode name (in order, the k-th "torsion" with our k-th "torsion") with the
 // index of our mode of that name, or -1.

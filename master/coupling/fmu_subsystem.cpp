@@ -47,7 +47,7 @@ std::vector<std::vector<int>> independent_column_groups(
 FmuSubsystem::FmuSubsystem(const system::ComponentSpec& spec, bool gravity,
                            FmuSubsystemOptions options)
     : name_(spec.name), spec_(spec), gravity_(gravity), options_(options) {
-  fmu_ = std::make_unique<import::Fmu>(spec.fmu);
+  fmu_ = import::shared_fmu(spec.fmu);  // one load per FMU file, one instance per component
   const import::ModelDescription& md = fmu_->description();
   if (md.me_identifier.empty() || md.cs_identifier.empty()) {
     throw std::runtime_error("component '" + name_ + "': " + spec.fmu.string() +

@@ -85,7 +85,7 @@ class FmuSubsystem : public Subsystem {
   system::ComponentSpec spec_;
   bool gravity_;
   FmuSubsystemOptions options_;
-  std::unique_ptr<import::Fmu> fmu_;
+  std::shared_ptr<const import::Fmu> fmu_;
   std::unique_ptr<import::FmuInstance> me_, cs_;
   fmi2FMUstate saved_ = nullptr;
   std::vector<fmi2ValueReference> state_vr_, derivative_vr_;

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,13 +15,22 @@ namespace mowersim::diagnosis {
 namespace {
 using Complex = std::complex<double>;
 
+// The number after the first "amplitude =" in `text` (spaces around '=' allowed), if any.
+// No std::regex: libstdc++'s matcher recurses per character, which a long token turns into
+// a stack overflow.
 std::optional<double> amplitude_in(const std::string& text) {
-  static const std::regex re("amplitude\\s*=\\s*([-+0-9.eE]+)");
-  std::smatch m;
-  if (std::regex_search(text, m, re)) {
+  for (std::size_t at = text.find("amplitude"); at != std::string::npos; at = text.find("amplitude", at + 1)) {
+    std::size_t i = text.find_first_not_of(" \t\f\v\r\n", at + 9);
+    if (i == std::string::npos || text[i] != '=') continue;
+    i = text.find_first_not_of(" \t\f\v\r\n", i + 1);
+    if (i == std::string::npos) return std::nullopt;
+    const std::size_t j = text.find_first_not_of("-+0123456789.eE", i);
+    const std::string number = text.substr(i, (j == std::string::npos ? text.size() : j) - i);
+    if (number.empty()) continue;
     try {
-      return std::stod(m[1].str());
+      return std::stod(number);
     } catch (...) {
+      return std::nullopt;
     }
   }
   return std::nullopt;
@@ -114,17 +122,45 @@ MeasuredFrf read_measured_csv(const std::filesystem::path& file) {
   std::string line;
   int number = 0;
   std::vector<std::string> header;
+  std::vector<std::pair<std::size_t, std::size_t>> columns;  // per output: its _re and _im cells
+  std::vector<std::vector<Complex>> rows;                    // per line: one value per output
+  auto at = [&](const std::string& what) {
+    return std::runtime_error(file.string() + ":" + std::to_string(number) + ": " + what);
+  };
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     if (line[0] == '#') {
-      static const std::regex kv("([a-z_]+)\\s*=\\s*([^\\s,]+)");
-      for (std::sregex_iterator it(line.begin(), line.end(), kv), end; it != end; ++it) {
-        const std::string key = (*it)[1], value = (*it)[2];
-        if (key == "quantity") m.quantity = analysis::frf_quantity(value);
+      // "# key = value" settings, a word each (no std::regex, as in amplitude_in).
+      std::size_t i = 1;
+      while (i < line.size()) {
+        const std::size_t k0 = line.find_first_of("abcdefghijklmnopqrstuvwxyz_", i);
+        if (k0 == std::string::npos) break;
+        std::size_t k1 = k0;
+        while (k1 < line.size() && (std::islower(static_cast<unsigned char>(line[k1])) || line[k1] == '_')) ++k1;
+        std::size_t v0 = line.find_first_not_of(" \t", k1);
+        if (v0 == std::string::npos || line[v0] != '=') {
+          i = k1;
+          continue;
+        }
+        v0 = line.find_first_not_of(" \t", v0 + 1);
+        if (v0 == std::string::npos) break;
+        std::size_t v1 = line.find_first_of(" \t,", v0);
+        if (v1 == std::string::npos) v1 = line.size();
+        const std::string key = line.substr(k0, k1 - k0), value = line.substr(v0, v1 - v0);
+        try {
+          if (key == "quantity") m.quantity = analysis::frf_quantity(value);
+        } catch (const std::invalid_argument& e) {
+          throw at(e.what());
+        }
         if (key == "input") m.input = value;
-        if (key == "amplitude") m.amplitude = amplitude_in(key + "=" + value);
+        if (key == "amplitude") {
+          m.amplitude = amplitude_in(key + "=" + value);
+          if (!m.amplitude || !std::isfinite(*m.amplitude) || *m.amplitude <= 0.0)
+            throw at("amplitude '" + value + "' is not a positive number (N)");
+        }
+        i = v1;
       }
       continue;
     }
@@ -133,43 +169,43 @@ MeasuredFrf read_measured_csv(const std::filesystem::path& file) {
     for (std::string cell; std::getline(s, cell, ',');) cells.push_back(cell);
     if (header.empty()) {
       header = cells;
-      if (header.empty() || header[0] != "frequency_hz") {
-        throw std::runtime_error(file.string() + ":" + std::to_string(number) +
-                                 ": the header must start with frequency_hz");
-      }
+      if (header.empty() || header[0] != "frequency_hz") throw at("the header must start with frequency_hz");
       for (std::size_t c = 1; c < header.size(); ++c) {
         const std::string& h = header[c];
-        if (h.size() > 3 && h.substr(h.size() - 3) == "_re") m.outputs.push_back(h.substr(0, h.size() - 3));
+        if (std::count(header.begin(), header.end(), h) > 1) throw at("column '" + h + "' appears twice");
+        if (h.size() <= 3 || h.substr(h.size() - 3) != "_re") continue;
+        const std::string probe = h.substr(0, h.size() - 3);
+        const auto im = std::find(header.begin(), header.end(), probe + "_im");
+        if (im == header.end()) throw at("column '" + h + "' has no '" + probe + "_im' beside it");
+        m.outputs.push_back(probe);
+        columns.push_back({c, static_cast<std::size_t>(im - header.begin())});
       }
-      if (m.outputs.empty()) throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": no <probe>_re column");
+      if (m.outputs.empty()) throw at("no <probe>_re column");
       continue;
     }
     if (cells.size() != header.size()) {
-      throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": " + std::to_string(cells.size()) +
-                               " cells, the header has " + std::to_string(header.size()));
+      throw at(std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
     }
     std::vector<double> v(cells.size());
     for (std::size_t c = 0; c < cells.size(); ++c) {
       char* end = nullptr;
       v[c] = std::strtod(cells[c].c_str(), &end);
       if (end == cells[c].c_str() || *end != '\0' || !std::isfinite(v[c])) {
-        throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": column " + header[c] +
-                                 ": '" + cells[c] + "' is not a finite number");
+        throw at("column " + header[c] + ": '" + cells[c] + "' is not a finite number");
       }
     }
-    const int col = static_cast<int>(m.frequency_hz.size());
+    if (v[0] < 0.0 || (!m.frequency_hz.empty() && v[0] <= m.frequency_hz.back())) {
+      throw at("frequency " + cells[0] + " Hz is negative or not above the line before");
+    }
     m.frequency_hz.push_back(v[0]);
-    m.h.conservativeResize(static_cast<int>(m.outputs.size()), col + 1);
-    for (std::size_t o = 0; o < m.outputs.size(); ++o) {
-      double re = 0, im = 0;
-      for (std::size_t c = 1; c < header.size(); ++c) {
-        if (header[c] == m.outputs[o] + "_re") re = v[c];
-        if (header[c] == m.outputs[o] + "_im") im = v[c];
-      }
-      m.h(static_cast<int>(o), col) = Complex(re, im);
-    }
+    std::vector<Complex> row;
+    for (const auto& [re, im] : columns) row.emplace_back(v[re], v[im]);
+    rows.push_back(std::move(row));
   }
   if (m.frequency_hz.size() < 2) throw std::runtime_error(file.string() + ": fewer than 2 lines of data");
+  m.h.resize(static_cast<int>(m.outputs.size()), static_cast<int>(rows.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t o = 0; o < m.outputs.size(); ++o) m.h(static_cast<int>(o), static_cast<int>(i)) = rows[i][o];
   return m;
 }
 

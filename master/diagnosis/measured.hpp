@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "master/analysis/frf.hpp"
+#include "master/analysis/frf_quantity.hpp"
 
 namespace mowersim::diagnosis {
 

@@ -131,6 +131,32 @@ class Extractor {
     if (!files.count("modelDescription.xml")) fail("has no modelDescription.xml at its root");
   }
 
+  // The data of one checked entry, in memory (the declared size bounds what is read).
+  std::string read(const std::string& name) const {
+    for (const Entry& e : entries_) {
+      if (e.directory || e.relative != fs::path(name)) continue;
+      std::unique_ptr<zip_file_t, ZipFileCloser> in(zip_fopen_index(zip_.get(), e.index, 0));
+      if (!in) fail(e, "cannot be read: " + std::string(zip_strerror(zip_.get())));
+      std::string data(static_cast<std::size_t>(e.size), '\0');
+      std::uint64_t got_total = 0;
+      for (;;) {
+        char extra = 0;
+        char* at = got_total < e.size ? data.data() + got_total : &extra;
+        const zip_uint64_t room = got_total < e.size ? e.size - got_total : 1;
+        const zip_int64_t got = zip_fread(in.get(), at, room);
+        if (got < 0) fail(e, "is corrupt: " + std::string(zip_file_strerror(in.get())));
+        if (got == 0) break;
+        got_total += static_cast<std::uint64_t>(got);
+        if (got_total > e.size)
+          fail(e, "holds more data than its declared size of " + std::to_string(e.size) + " bytes");
+      }
+      if (got_total != e.size)
+        fail(e, "holds " + std::to_string(got_total) + " bytes, its header says " + std::to_string(e.size));
+      return data;
+    }
+    fail("has no entry '" + name + "'");
+  }
+
   void extract(const fs::path& destination) {
     try {
       fs::create_directories(destination);
@@ -255,6 +281,13 @@ class Extractor {
 };
 
 }  // namespace
+
+std::string read_archive_entry(const fs::path& archive, const std::string& name, const ExtractLimits& limits) {
+  Extractor x(archive, limits);
+  x.open();
+  x.check();
+  return x.read(name);
+}
 
 void extract_archive(const fs::path& archive, const fs::path& destination,
                      const ExtractLimits& limits) {

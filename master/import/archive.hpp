@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 
 namespace mowersim::import {
 
@@ -40,5 +41,11 @@ struct ExtractLimits {
 // so far stay in `destination` (the caller's temporary folder removes them).
 void extract_archive(const std::filesystem::path& archive, const std::filesystem::path& destination,
                      const ExtractLimits& limits = {});
+
+// The data of the file entry `name` of `archive` (e.g. "modelDescription.xml"), read into
+// memory after the same checks of every entry as extract_archive; nothing is written. Throws
+// ImportError as extract_archive does, and if there is no such file entry.
+std::string read_archive_entry(const std::filesystem::path& archive, const std::string& name,
+                               const ExtractLimits& limits = {});
 
 }  // namespace mowersim::import

@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <mutex>
 
 namespace mowersim::import {
 
@@ -101,6 +103,26 @@ void check_shared_object(const std::filesystem::path& so, const std::string& wha
 }
 
 }  // namespace
+
+std::shared_ptr<const Fmu> shared_fmu(const std::filesystem::path& archive) {
+  static std::mutex mutex;
+  static std::map<std::string, std::weak_ptr<const Fmu>> loaded;
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(archive, ec);
+  const auto size = ec ? 0 : std::filesystem::file_size(canonical, ec);
+  const auto time = ec ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(canonical, ec);
+  if (ec) return std::make_shared<const Fmu>(archive);  // its constructor says what is wrong
+  const std::string key = canonical.string() + "|" + std::to_string(size) + "|" +
+                          std::to_string(time.time_since_epoch().count());
+  std::lock_guard<std::mutex> lock(mutex);
+  if (auto it = loaded.find(key); it != loaded.end()) {
+    if (auto fmu = it->second.lock()) return fmu;
+  }
+  auto fmu = std::make_shared<const Fmu>(archive);
+  if (!fmu->description().only_once_per_process) loaded[key] = fmu;
+  for (auto it = loaded.begin(); it != loaded.end();) it = it->second.expired() ? loaded.erase(it) : std::next(it);
+  return fmu;
+}
 
 Fmu::Fmu(const std::filesystem::path& archive) : archive_(archive), dir_("mowersim-fmu") {
   extract_archive(archive, dir_.path());

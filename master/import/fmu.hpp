@@ -101,6 +101,13 @@ class Fmu {
   Fmi2Functions functions_{};
 };
 
+// The loaded FMU of an archive, shared by every caller in the process while one holds it: the
+// components of a system that use one FMU file (the four tires) unpack and load it once and
+// instantiate it several times, as FMI 2.0 allows (section 2.1.5). An FMU that declares
+// canBeInstantiatedOnlyOncePerProcess is loaded anew (own folder, own copy of its library) for
+// each caller. A file changed since (size or time) is loaded anew. Throws as Fmu's constructor.
+std::shared_ptr<const Fmu> shared_fmu(const std::filesystem::path& archive);
+
 struct LogMessage {
   fmi2Status status;
   std::string category;

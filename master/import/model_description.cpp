@@ -115,7 +115,11 @@ ModelDescription read_model_description(const std::filesystem::path& file) {
   if (!in) throw ImportError(file.string() + ": cannot open the model description");
   std::stringstream ss;
   ss << in.rdbuf();
-  Parser p(file, ss.str());
+  return parse_model_description(ss.str(), file);
+}
+
+ModelDescription parse_model_description(const std::string& text, const std::filesystem::path& file) {
+  Parser p(file, text);
 
   pugi::xml_document doc;
   const pugi::xml_parse_result res = doc.load_buffer(p.text().data(), p.text().size());
@@ -140,12 +144,14 @@ ModelDescription read_model_description(const std::filesystem::path& file) {
     md.me_identifier = p.required(me, "modelIdentifier");
     md.provides_directional_derivative |= is_true(me, "providesDirectionalDerivative");
     md.can_get_and_set_fmu_state |= is_true(me, "canGetAndSetFMUstate");
+    md.only_once_per_process |= is_true(me, "canBeInstantiatedOnlyOncePerProcess");
   }
   if (const auto cs = root.child("CoSimulation")) {
     md.cs_identifier = p.required(cs, "modelIdentifier");
     md.provides_directional_derivative |= is_true(cs, "providesDirectionalDerivative");
     md.can_get_and_set_fmu_state |= is_true(cs, "canGetAndSetFMUstate");
     md.can_interpolate_inputs = is_true(cs, "canInterpolateInputs");
+    md.only_once_per_process |= is_true(cs, "canBeInstantiatedOnlyOncePerProcess");
   }
   if (md.me_identifier.empty() && md.cs_identifier.empty()) {
     p.error(root, "neither <ModelExchange> nor <CoSimulation> is declared");

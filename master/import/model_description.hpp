@@ -45,6 +45,8 @@ struct ModelDescription {
   // <CoSimulation canInterpolateInputs maxOutputDerivativeOrder>: whether fmi2SetRealInputDerivatives
   // (order 1) is honoured by fmi2DoStep.
   bool can_interpolate_inputs = false;
+  // canBeInstantiatedOnlyOncePerProcess of <ModelExchange> or <CoSimulation>.
+  bool only_once_per_process = false;
   int number_of_event_indicators = 0;
   std::vector<ScalarVariable> variables;
   std::vector<Unknown> outputs, derivatives, initial_unknowns;
@@ -59,5 +61,7 @@ struct ModelDescription {
 // Parses a modelDescription.xml. Throws ImportError with the file name and line for malformed
 // XML, a missing or invalid required attribute, or an inconsistent ModelStructure.
 ModelDescription read_model_description(const std::filesystem::path& file);
+// The same from the text of a model description; `file` names it in the messages.
+ModelDescription parse_model_description(const std::string& text, const std::filesystem::path& file);
 
 }  // namespace mowersim::import

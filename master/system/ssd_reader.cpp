@@ -18,7 +18,6 @@
 
 #include "master/import/archive.hpp"
 #include "master/import/model_description.hpp"
-#include "master/import/temp_dir.hpp"
 
 namespace mowersim::system {
 
@@ -349,15 +348,14 @@ class Reader {
   }
 
   // The model description of an FMU, read once per file (several tires share one FMU). Only
-  // modelDescription.xml is needed, so the archive is unpacked and the library not loaded.
+  // modelDescription.xml is needed: it is read from the checked archive into memory, nothing
+  // is unpacked and the library not loaded.
   std::shared_ptr<const import::ModelDescription> description_of(const fs::path& fmu,
                                                                  pugi::xml_node node) {
     if (auto it = descriptions_.find(fmu); it != descriptions_.end()) return it->second;
     try {
-      import::TempDir dir("mowersim-ssd");
-      import::extract_archive(fmu, dir.path());
-      auto md = std::make_shared<const import::ModelDescription>(
-          import::read_model_description(dir.path() / "modelDescription.xml"));
+      auto md = std::make_shared<const import::ModelDescription>(import::parse_model_description(
+          import::read_archive_entry(fmu, "modelDescription.xml"), fmu.string() + ": modelDescription.xml"));
       descriptions_[fmu] = md;
       return md;
     } catch (const SystemError&) {

@@ -76,10 +76,12 @@ void kill_at_random_moments(const std::vector<std::string>& args) {
   ASSERT_GE(ref.files.size(), 1u);
   // Eight kills inside runs, at seeded random moments in the second half of a run (the first
   // loads the FMUs and computes, writing nothing). A run's duration varies with the machine's
-  // load: when a run ends before its kill, the estimate shrinks by a fifth, and at most 24 runs
-  // are started. All into one folder, so that later kills also meet the whole files of earlier
+  // load: when a run ends before its kill, the estimate shrinks by 30 %, and at most 40 runs
+  // are started (it was 24 runs and a fifth; the sanitizer stage once failed this test on a
+  // loaded machine, its output not kept, and 22 runs of it under heavier load since all passed:
+  // a slow reference run leaving too few kills is the likely cause, so more room for that). All into one folder, so that later kills also meet the whole files of earlier
   // runs and must leave them whole.
-  constexpr int kKills = 8, kMaxRuns = 24;
+  constexpr int kKills = 8, kMaxRuns = 40;
   std::mt19937 random(20261216);
   std::uniform_real_distribution<double> fraction(0.5, 1.0);
   double duration = ref.seconds;
@@ -96,7 +98,7 @@ void kill_at_random_moments(const std::vector<std::string>& args) {
       ++killed;
     } else {
       EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "run " << k << " failed";
-      duration *= 0.8;
+      duration *= 0.7;
     }
     for (const auto& [name, bytes] : files_below(out)) {
       SCOPED_TRACE("kill " + std::to_string(k) + " at " + std::to_string(at) +
