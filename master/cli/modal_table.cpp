@@ -8,26 +8,27 @@
 
 namespace mowersim::cli {
 
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) {
+    const auto b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
+    out.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+  }
+  return out;
+}
+
 ModalTable read_modal_table(const std::filesystem::path& file) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file.string() + ": cannot be read");
   ModalTable t;
   std::string line;
   int no = 0;
-  auto split = [](const std::string& s) {
-    std::vector<std::string> out;
-    std::stringstream ss(s);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) {
-      const auto b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
-      out.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-    }
-    return out;
-  };
   while (std::getline(in, line)) {
     ++no;
     if (line.empty() || line[0] == '#') continue;
-    const auto cells = split(line);
+    const auto cells = split_csv_line(line);
     if (t.columns.empty() && t.modes.empty()) {
       if (cells.empty() || cells[0] != "mode" || cells.size() < 2) {
         throw std::runtime_error(file.string() + ":" + std::to_string(no) +

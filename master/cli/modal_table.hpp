@@ -19,4 +19,7 @@ struct ModalTable {
 };
 ModalTable read_modal_table(const std::filesystem::path& file);
 
+// The comma-separated cells of one line, each trimmed of spaces, tabs and CR.
+std::vector<std::string> split_csv_line(const std::string& line);
+
 }  // namespace mowersim::cli

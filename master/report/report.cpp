@@ -40,17 +40,6 @@ json read_json(const fs::path& file) {
   }
 }
 
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string cell;
-  while (std::getline(ss, cell, ',')) {
-    const auto b = cell.find_first_not_of(" \t\r"), e = cell.find_last_not_of(" \t\r");
-    out.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
-  }
-  return out;
-}
-
 double parse_number(const std::string& cell, const fs::path& file, int line,
                     const std::string& column) {
   std::size_t used = 0;
@@ -215,7 +204,7 @@ json read_modes_csv(const fs::path& file) {
   int no = 0;
   while (std::getline(in, line)) {
     ++no;
-    const auto c = split_csv(line);
+    const auto c = cli::split_csv_line(line);
     if (no == 1) {
       if (c.size() < 4 || c[0] != "index" || c[1] != "name" || c[2] != "frequency_hz") {
         throw std::runtime_error(file.string() +
@@ -290,7 +279,7 @@ json mac_csv(const fs::path& file) {
   while (std::getline(in, line)) {
     ++no;
     if (line.empty()) continue;
-    const auto c = split_csv(line);
+    const auto c = cli::split_csv_line(line);
     if (no == 1) {
       m["columns"] =
           std::vector<std::string>(c.begin() + std::min<std::size_t>(1, c.size()), c.end());
@@ -379,7 +368,7 @@ json read_frf_csv(const fs::path& file) {
   while (std::getline(in, line)) {
     ++no;
     if (line.empty() || line[0] == '#') continue;
-    const auto c = split_csv(line);
+    const auto c = cli::split_csv_line(line);
     if (header.empty()) {
       if (c.empty() || c[0] != "frequency_hz") {
         throw std::runtime_error(file.string() + ":" + std::to_string(no) +
