@@ -20,3 +20,9 @@ endforeach()
 # Modal identification from FRFs (docs/modal_id.md).
 add_executable(modal_id_bench modal_id_bench.cpp)
 target_link_libraries(modal_id_bench PRIVATE mowersim_analysis)
+
+# Opening a report page in headless Chromium (docs/report.md), with the browser test's harness.
+find_package(PNG REQUIRED)
+add_executable(report_open_bench report_open_bench.cpp ${PROJECT_SOURCE_DIR}/tests/report/chromium.cpp)
+target_link_libraries(report_open_bench PRIVATE nlohmann_json::nlohmann_json PNG::PNG)
+target_include_directories(report_open_bench PRIVATE ${PROJECT_SOURCE_DIR})

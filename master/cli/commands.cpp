@@ -17,6 +17,7 @@
 #include "master/coupling/statics.hpp"
 #include "master/coupling/strong_coupling.hpp"
 #include "master/io/atomic_file.hpp"
+#include "master/report/report.hpp"
 #include "master/system/ssd_reader.hpp"
 
 namespace mowersim::cli {
@@ -255,48 +256,6 @@ std::string csv(const Trace& t) {
   return s.str();
 }
 
-// A plain SVG line plot of the probe columns against time, to look at without other tools.
-std::string svg(const Trace& t, const std::string& title) {
-  const double w = 900, h = 420, left = 80, right = 150, top = 40, bottom = 50;
-  double tmax = t.rows.back()[0], ymin = 1e300, ymax = -1e300;
-  const std::size_t ncol = t.columns.size();
-  for (const auto& r : t.rows)
-    for (std::size_t c = 1; c < ncol; ++c) ymin = std::min(ymin, r[c]), ymax = std::max(ymax, r[c]);
-  if (ymax <= ymin) ymax = ymin + 1e-9;
-  auto X = [&](double v) { return left + (w - left - right) * v / tmax; };
-  auto Y = [&](double v) { return top + (h - top - bottom) * (ymax - v) / (ymax - ymin); };
-  static const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
-                                 "#ff7f0e", "#17becf", "#8c564b"};
-  std::ostringstream s;
-  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w << "' height='" << h
-    << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' "
-       "fill='white'/>\n";
-  s << "<text x='" << left << "' y='22' font-size='14'>" << title << "</text>\n";
-  s << "<rect x='" << left << "' y='" << top << "' width='" << w - left - right << "' height='"
-    << h - top - bottom << "' fill='none' stroke='black'/>\n";
-  for (int i = 0; i <= 4; ++i) {
-    const double v = ymin + (ymax - ymin) * i / 4.0, tv = tmax * i / 4.0;
-    char label[32];
-    std::snprintf(label, sizeof label, "%.3g", v * 1e3);
-    s << "<text x='" << left - 6 << "' y='" << Y(v) + 4 << "' text-anchor='end'>" << label
-      << "</text>\n";
-    s << "<text x='" << X(tv) << "' y='" << h - bottom + 18 << "' text-anchor='middle'>" << tv
-      << "</text>\n";
-  }
-  s << "<text x='" << (left + w - right) / 2 << "' y='" << h - 10
-    << "' text-anchor='middle'>time (s)</text>\n";
-  s << "<text x='18' y='" << (top + h - bottom) / 2 << "' transform='rotate(-90 18 "
-    << (top + h - bottom) / 2 << ")' text-anchor='middle'>displacement (mm)</text>\n";
-  for (std::size_t c = 1; c < ncol; ++c) {
-    s << "<polyline fill='none' stroke-width='1.2' stroke='" << colors[(c - 1) % 7] << "' points='";
-    for (const auto& r : t.rows) s << X(r[0]) << "," << Y(r[c]) << " ";
-    s << "'/>\n<text x='" << w - right + 10 << "' y='" << top + 16 * c << "' fill='"
-      << colors[(c - 1) % 7] << "'>" << t.columns[c] << "</text>\n";
-  }
-  s << "</svg>\n";
-  return s.str();
-}
-
 }  // namespace
 
 namespace {
@@ -330,6 +289,9 @@ int simulate(const SimulateOptions& o) {
   const Trace t = run(*a, o, x0, columns);
   io::write_file_atomically(o.out / (name + ".csv"), csv(t));
   if (strong) io::write_file_atomically(o.out / "strong_events.csv", events_csv(t.events));
+  // The page of the folder's time histories (docs/report.md): a strong and a co-simulation run
+  // written to one folder are overlaid.
+  report::write_report({o.out}, o.out / "report.html");
   std::printf("%s: %zu samples to %s, max constraint violation %.3g m, %.2f s wall (%s)\n",
               name.c_str(), t.rows.size(), (o.out / (name + ".csv")).c_str(), t.max_violation,
               t.wall_s, t.solver_stats.c_str());
@@ -535,15 +497,11 @@ int analyze_steps(const AnalyzeOptions& o, const system::SystemSpec& spec, Assem
                   peak > 0.0 ? 100.0 * diff / peak : 0.0, peak);
     r << buf;
   }
-  const Trace& shown = o.strong ? strong : cosim;
-  const std::string plot = o.strong ? "transient_strong.svg" : "transient_cosim.svg";
-  const std::string title =
-      std::string(o.from_equilibrium ? "From the static equilibrium"
-                                     : "Released under gravity from the reference pose") +
-      ": probes, " + (o.strong ? "strong coupling (IDA + KLU)" : "co-simulation");
-  io::write_file_atomically(o.out / plot, svg(shown, title));
-  r << "\nFiles: " << files << ", " << plot << "\n";
+  // The page (docs/report.md): the probes' time histories, the runs overlaid; summary.txt is
+  // published first, so that the page carries the finished summary.
+  r << "\nFiles: " << files << ", report.html, report.json\n";
   report.publish();
+  report::write_report({o.out}, o.out / "report.html");
   std::printf("results written to %s\n", o.out.c_str());
   return 0;
 }

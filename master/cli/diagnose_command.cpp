@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -86,6 +87,50 @@ std::string general(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.5g", v);
   return buf;
+}
+
+// The model's FRFs at a measured set's lines and outputs, in its quantity, as frf.csv of
+// `mowersim frf` (<probe>_re, <probe>_im): what the page overlays on the measurement. `causes`
+// empty: the baseline.
+void write_model_frf(const diagnosis::ModalModel& model, const diagnosis::Diagnosis& dg,
+                     const coupling::Descriptor& d, const diagnosis::MeasuredFrf& set, int level,
+                     const std::vector<int>& causes,
+                     const std::vector<std::vector<double>>& parameters, const fs::path& file) {
+  std::vector<int> rows;
+  std::vector<std::string> names;
+  for (const auto& out : set.outputs) {
+    for (std::size_t r = 0; r < d.output_names.size(); ++r) {
+      if (d.output_names[r].substr(0, d.output_names[r].find('.')) == out) {
+        rows.push_back(static_cast<int>(r));
+        names.push_back(out);
+      }
+    }
+  }
+  int input = -1;
+  for (std::size_t i = 0; i < d.input_names.size(); ++i)
+    if (d.input_names[i] == set.input + ".force") input = static_cast<int>(i);
+  if (input < 0 || rows.empty()) return;
+  const Eigen::MatrixXcd h = diagnosis::model_receptance(model, dg.library, causes, parameters,
+                                                         level, rows, input, set.frequency_hz);
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "frequency_hz";
+  for (const auto& n : names) csv << "," << n << "_re," << n << "_im";
+  csv << "\n";
+  for (std::size_t i = 0; i < set.frequency_hz.size(); ++i) {
+    const double w = 2 * std::numbers::pi * set.frequency_hz[i];
+    const std::complex<double> to_quantity =
+        set.quantity == analysis::FrfQuantity::mobility      ? std::complex<double>(0.0, w)
+        : set.quantity == analysis::FrfQuantity::accelerance ? std::complex<double>(-w * w, 0.0)
+                                                             : std::complex<double>(1.0, 0.0);
+    csv << set.frequency_hz[i];
+    for (int o = 0; o < h.rows(); ++o) {
+      const std::complex<double> v = h(o, static_cast<int>(i)) * to_quantity;
+      csv << "," << v.real() << "," << v.imag();
+    }
+    csv << "\n";
+  }
+  io::write_file_atomically(file, csv.str());
 }
 }  // namespace
 
@@ -265,12 +310,22 @@ int diagnose(const DiagnoseOptions& o) {
      << " s; fits " << fixed(dg.seconds_fits, 2) << " s; pairs " << fixed(dg.seconds_pairs, 2) << " s).\n";
   io::write_file_atomically(o.out / "report.md", md.str());
   io::write_file_atomically(o.out / "diagnosis.json", j.dump(2) + "\n");
-  // The page of these results (docs/report.md), from the files just written.
-  report::write_report({o.out}, o.out / "report.html");
+  // The page of these results (docs/report.md), from the files just written: the diagnosis,
+  // and per point the first measured file with the baseline model and the extended one at its
+  // lines (baseline/frf.csv, extended/frf.csv).
+  std::vector<fs::path> pages{o.out, o.measured.front()};
+  write_model_frf(model, dg, base.d, sets.front(), 0, {}, {}, o.out / "baseline" / "frf.csv");
+  pages.push_back(o.out / "baseline");
+  if (dg.chosen) {
+    write_model_frf(model, dg, base.d, sets.front(), 0, dg.chosen->causes, dg.chosen->parameters,
+                    o.out / "extended" / "frf.csv");
+    pages.push_back(o.out / "extended");
+  }
+  report::write_report(pages, o.out / "report.html");
 
   std::printf("%s", md.str().c_str());
-  std::printf("written to %s (diagnosis.json, report.md, report.html%s)\n", o.out.c_str(),
-              dg.chosen ? ", extended.ssd, extended.ssv" : "");
+  std::printf("written to %s (diagnosis.json, report.md, report.html, baseline/frf.csv%s)\n",
+              o.out.c_str(), dg.chosen ? ", extended/frf.csv, extended.ssd, extended.ssv" : "");
   return 0;
 }
 

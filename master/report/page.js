@@ -370,7 +370,9 @@
           abs: xy(e.set.frequency_hz, db.map((v) => (v === null ? null : Math.pow(10, v / 20)))),
         };
       });
-      const line = (e, d) => ({ label: e.set.source, data: d, borderColor: e.colour, borderWidth: 1.2, pointRadius: 0, spanGaps: true });
+      // Later sources on top (order): a model stays visible over the noisy measurement it is
+      // compared with.
+      const line = (e, d) => ({ label: e.set.source, data: d, borderColor: e.colour, borderWidth: 1.2, pointRadius: 0, spanGaps: true, order: -entries.indexOf(e) });
       const xAxis = { type: 'linear', title: { display: true, text: 'frequency (Hz)' } };
       const m = chart(card, 'frf-magnitude', {
         type: 'line',
@@ -409,6 +411,51 @@
     }
     logx.addEventListener('change', update);
     mag.addEventListener('change', update);
+  }
+
+  // ---------------------------------------------------------------- time histories
+  // `simulate` and `analyze` runs: one chart per probe (or --var column), every run overlaid
+  // (analyze's strong coupling and co-simulation), displacements in mm.
+  function transientSection() {
+    if (!data.transients || !data.transients.length) return;
+    const s = section('transient', 'Time histories');
+    const several = new Set(data.transients.map((t) => t.source)).size > 1;
+    el('p', { text: data.transients.map((t) => (several ? t.source + ': ' : '') + t.run + ' (' + t.time_s.length + ' samples to ' + fixed(t.time_s[t.time_s.length - 1], 3) + ' s)').join('; ') }, s);
+    const names = [];
+    const byName = {};
+    data.transients.forEach((t, ti) => {
+      for (const c of t.curves) {
+        if (!byName[c.name]) { byName[c.name] = []; names.push(c.name); }
+        byName[c.name].push({ run: t, curve: c, colour: palette[ti % palette.length], dash: ti % 2 ? [5, 3] : [] });
+      }
+    });
+    const grid = el('div', { class: 'row' }, s);
+    for (const n of names) {
+      const entries = byName[n];
+      const c0 = entries[0].curve;
+      const mm = c0.unit === 'm';
+      const card = el('div', { class: 'card' }, grid);
+      el('h3', { text: (mm ? 'probe ' : '') + n }, card);
+      chart(card, 'transient', {
+        type: 'line',
+        // Later runs on top (order): a dashed co-simulation stays visible over the strong run it
+        // matches.
+        data: { datasets: entries.map((e, i) => ({
+          label: (several ? e.run.source + ': ' : '') + e.run.run, order: -i,
+          data: e.run.time_s.map((x, i) => ({ x: x, y: mm ? 1e3 * e.curve.values[i] : e.curve.values[i] })),
+          borderColor: e.colour, borderDash: e.dash, borderWidth: 1.2, pointRadius: 0 })) },
+        options: { parsing: false, scales: {
+          x: { type: 'linear', title: { display: true, text: 'time (s)' } },
+          y: { type: 'linear', title: { display: true, text: mm ? c0.quantity + ' (mm)' : c0.quantity } } } },
+      });
+    }
+    for (const t of data.transients) {
+      if (t.summary) {
+        const d = el('details', {}, s);
+        el('summary', { text: 'summary.txt of ' + t.source }, d);
+        el('pre', { text: t.summary }, d);
+      }
+    }
   }
 
   // ---------------------------------------------------------------- MAC and stabilisation
@@ -529,7 +576,7 @@
     }
   }
 
-  for (const [name, draw] of [['modes', modesSection], ['frf', frfSection], ['mac', macSection], ['diagnosis', diagnosisSection]]) {
+  for (const [name, draw] of [['modes', modesSection], ['frf', frfSection], ['transient', transientSection], ['mac', macSection], ['diagnosis', diagnosisSection]]) {
     const t = performance.now();
     draw();
     stats.timing_ms[name] = performance.now() - t;

@@ -356,37 +356,104 @@ json curve(const std::string& name, const std::vector<std::complex<double>>& h) 
   return {{"name", name}, {"magnitude_db", db}, {"phase_deg", phase}};
 }
 
-// An FRF table: frequency_hz, then per point <name>_re,<name>_im (or <name>_mag_db,
-// <name>_phase_deg) and optionally <name>_coherence, as `mowersim frf` writes frf.csv.
-json read_frf_csv(const fs::path& file) {
+// A CSV table of numbers whose header starts with `first` (comment lines '#' and blank lines
+// skipped): the header cells and one column per cell.
+struct NumericTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> cols;
+};
+
+NumericTable read_numeric_csv(const fs::path& file, const std::string& first, const char* what) {
   std::ifstream in(file);
   if (!in) throw std::runtime_error(file.string() + ": cannot be read");
   std::string line;
   int no = 0;
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> cols;
+  NumericTable t;
   while (std::getline(in, line)) {
     ++no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     const auto c = cli::split_csv_line(line);
-    if (header.empty()) {
-      if (c.empty() || c[0] != "frequency_hz") {
+    if (t.header.empty()) {
+      if (c.empty() || c[0] != first) {
         throw std::runtime_error(file.string() + ":" + std::to_string(no) +
-                                 ": expected a header starting 'frequency_hz', got '" + line + "'");
+                                 ": expected a header starting '" + first + "', got '" + line + "'");
       }
-      header = c;
-      cols.resize(c.size());
+      t.header = c;
+      t.cols.resize(c.size());
       continue;
     }
-    if (c.size() != header.size()) {
+    if (c.size() != t.header.size()) {
       throw std::runtime_error(file.string() + ":" + std::to_string(no) + ": " +
                                std::to_string(c.size()) + " fields, the header has " +
-                               std::to_string(header.size()));
+                               std::to_string(t.header.size()));
     }
     for (std::size_t k = 0; k < c.size(); ++k)
-      cols[k].push_back(parse_number(c[k], file, no, header[k]));
+      t.cols[k].push_back(parse_number(c[k], file, no, t.header[k]));
   }
-  if (header.empty() || cols[0].empty()) throw std::runtime_error(file.string() + ": no FRF lines");
+  if (t.header.empty() || t.cols[0].empty())
+    throw std::runtime_error(file.string() + ": no " + what);
+  return t;
+}
+
+// The first cell of a CSV file's first line that is not blank or a comment.
+std::string first_header_cell(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    const auto c = cli::split_csv_line(line);
+    return c.empty() ? "" : c[0];
+  }
+  return "";
+}
+
+// A time history as `mowersim simulate` (strong.csv, cosim.csv) and `analyze`
+// (transient_strong.csv, transient_cosim.csv) write it: time_s, then per probe <probe>_m and
+// any --var column, whose header carries its unit.
+json read_transient_csv(const fs::path& file) {
+  const NumericTable t = read_numeric_csv(file, "time_s", "samples");
+  const std::string stem = file.stem().string();
+  std::string run = stem;
+  if (stem == "strong" || stem == "transient_strong") run = "strong coupling (IDA + KLU)";
+  if (stem == "cosim" || stem == "transient_cosim") run = "co-simulation";
+  json set = {{"source", folder_label(file.parent_path())},
+              {"file", file.string()},
+              {"run", run},
+              {"time_s", t.cols[0]},
+              {"curves", json::array()}};
+  for (std::size_t k = 1; k < t.header.size(); ++k) {
+    const std::string& h = t.header[k];
+    json c = {{"values", t.cols[k]}};
+    if (ends_with(h, "_m")) {
+      c["name"] = h.substr(0, h.size() - 2);
+      c["quantity"] = "displacement";
+      c["unit"] = "m";
+    } else {
+      c["name"] = h;
+      c["quantity"] = h;
+      c["unit"] = "";
+    }
+    set["curves"].push_back(c);
+  }
+  return set;
+}
+
+// The time histories a result folder holds, in the order analyze and simulate write them.
+std::vector<fs::path> transient_files(const fs::path& dir) {
+  std::vector<fs::path> files;
+  for (const char* name : {"transient_strong.csv", "transient_cosim.csv", "strong.csv", "cosim.csv"})
+    if (fs::exists(dir / name)) files.push_back(dir / name);
+  return files;
+}
+
+// An FRF table: frequency_hz, then per point <name>_re,<name>_im (or <name>_mag_db,
+// <name>_phase_deg) and optionally <name>_coherence, as `mowersim frf` writes frf.csv.
+json read_frf_csv(const fs::path& file) {
+  const NumericTable t = read_numeric_csv(file, "frequency_hz", "FRF lines");
+  const auto& header = t.header;
+  const auto& cols = t.cols;
   std::map<std::string, std::map<std::string, int>> fields;  // point -> suffix -> column
   std::vector<std::string> points;
   for (std::size_t k = 1; k < header.size(); ++k) {
@@ -509,10 +576,17 @@ void add_input(const fs::path& given, json& data, const ReportOptions& options) 
       found = true;
     }
     if (fs::exists(input / "diagnosis.json")) add_diagnosis(input / "diagnosis.json"), found = true;
+    const auto transients = transient_files(input);
+    for (const auto& f : transients) data["transients"].push_back(read_transient_csv(f));
+    // analyze's summary, shown with its time histories when no modes set carries it.
+    if (!transients.empty() && !found && fs::exists(input / "summary.txt"))
+      data["transients"].back()["summary"] = read_text(input / "summary.txt");
+    found = found || !transients.empty();
     if (!found) {
-      throw std::runtime_error(
-          "report input " + input.string() +
-          ": holds none of modes.json, modes.csv, mac.csv, frf.csv, frf.uff, diagnosis.json");
+      throw std::runtime_error("report input " + input.string() +
+                               ": holds none of modes.json, modes.csv, mac.csv, frf.csv, frf.uff, "
+                               "diagnosis.json, transient_strong.csv, transient_cosim.csv, "
+                               "strong.csv, cosim.csv");
     }
     return;
   }
@@ -525,6 +599,8 @@ void add_input(const fs::path& given, json& data, const ReportOptions& options) 
     data["mac"].push_back(mac_csv(input));
   } else if (ext == ".json") {
     add_diagnosis(input);
+  } else if (ext == ".csv" && first_header_cell(input) == "time_s") {
+    data["transients"].push_back(read_transient_csv(input));
   } else if (ext == ".csv") {
     json set = read_frf_csv(input);
     set["source"] = input.stem().string();
@@ -539,12 +615,15 @@ void add_input(const fs::path& given, json& data, const ReportOptions& options) 
   }
 }
 
-// Sources with the same label (two folders named frf) get their parent folder's name too.
+// Sources with the same label from different folders (two folders named frf) get their parent
+// folder's name too; the files of one folder (analyze's two time histories) keep their label.
 void distinguish_sources(json& sets, const std::string& key) {
-  std::map<std::string, int> count;
-  for (const auto& s : sets) ++count[s[key].get<std::string>()];
+  std::map<std::string, std::set<std::string>> folders;
+  for (const auto& s : sets)
+    folders[s[key].get<std::string>()].insert(
+        fs::path(s["file"].get<std::string>()).parent_path().string());
   for (auto& s : sets) {
-    if (count[s[key].get<std::string>()] > 1) {
+    if (folders[s[key].get<std::string>()].size() > 1) {
       const fs::path f = s["file"].get<std::string>();
       s[key] = folder_label(f.parent_path().parent_path()) + "/" + s[key].get<std::string>();
     }
@@ -599,13 +678,15 @@ json collect_report_data(const std::vector<fs::path>& inputs, const ReportOption
   json data = {{"format", "mowersim-report"}, {"format_version", 1},
                {"inputs", json::array()},     {"notes", json::array()},
                {"modes", json::array()},      {"frf", json::array()},
-               {"mac", json::array()},        {"diagnoses", json::array()}};
+               {"mac", json::array()},        {"diagnoses", json::array()},
+               {"transients", json::array()}};
   for (const auto& in : inputs) {
     data["inputs"].push_back(in.string());
     add_input(in, data, options);
   }
   distinguish_sources(data["modes"], "source");
   distinguish_sources(data["frf"], "source");
+  distinguish_sources(data["transients"], "source");
   for (std::size_t a = 0; a < data["modes"].size(); ++a) {
     for (std::size_t b = a + 1; b < data["modes"].size(); ++b) {
       json m = mac_between(data["modes"][a], data["modes"][b]);

@@ -51,7 +51,7 @@ cli_expect(AnalyzeWithoutTransientStopsAfterTheModes 0
   "Modes at the static equilibrium.*Transient: not run \\(--no-transient\\)"
   analyze ${example} --no-transient --out ${out}/no_transient)
 cli_expect(AnalyzeRunsOneCouplingFromTheEquilibrium 0
-  "from the static equilibrium.*strong coupling \\(IDA \\+ KLU\\): .*Files: [^\n]*transient_strong.csv, transient_strong.svg\n"
+  "from the static equilibrium.*strong coupling \\(IDA \\+ KLU\\): .*Files: [^\n]*transient_strong.csv, report.html, report.json\n"
   analyze ${example} --coupling strong --from-equilibrium --stop-time 0.05 --out ${out}/strong_only)
 
 # Row 4: joint ports apart in the reference pose.

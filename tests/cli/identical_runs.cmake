@@ -1,16 +1,17 @@
 # cmake -DMOWERSIM=<mowersim> -DSYSTEM=<system.ssd> -DOUT=<folder> -P identical_runs.cmake
 # Runs the same simulations (strong and co-simulation) and linearization twice into two folders
-# and fails unless every output file is byte-for-byte the same.
+# and fails unless every output file is byte-for-byte the same. Both runs write to folders named
+# run/ (in a/ and b/), since the report page names its folder.
 file(REMOVE_RECURSE ${OUT})
 foreach(run a b)
   foreach(coupling strong cosim)
     execute_process(COMMAND ${MOWERSIM} simulate ${SYSTEM} --stop-time 0.2 --coupling ${coupling}
-                            --out ${OUT}/${run} RESULT_VARIABLE rc OUTPUT_QUIET)
+                            --out ${OUT}/${run}/run RESULT_VARIABLE rc OUTPUT_QUIET)
     if(NOT rc EQUAL 0)
       message(FATAL_ERROR "mowersim simulate --coupling ${coupling} failed (${rc})")
     endif()
   endforeach()
-  execute_process(COMMAND ${MOWERSIM} linearize ${SYSTEM} --out ${OUT}/${run}/linearized
+  execute_process(COMMAND ${MOWERSIM} linearize ${SYSTEM} --out ${OUT}/${run}/run/linearized
                   RESULT_VARIABLE rc OUTPUT_QUIET)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "mowersim linearize failed (${rc})")
@@ -22,6 +23,16 @@ if(count LESS 5)
   message(FATAL_ERROR "expected the run's output files in ${OUT}/a, found ${count}: ${files}")
 endif()
 foreach(f ${files})
+  if(f MATCHES "(^|/)report\\.(html|json)$")
+    # The page names the folder it was drawn from: the same once a/ is read as b/.
+    file(READ ${OUT}/a/${f} text_a)
+    file(READ ${OUT}/b/${f} text_b)
+    string(REPLACE "${OUT}/a" "${OUT}/b" text_a "${text_a}")
+    if(NOT text_a STREQUAL text_b)
+      message(FATAL_ERROR "${f} differs between two identical runs (beyond the folder's name)")
+    endif()
+    continue()
+  endif()
   execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/a/${f} ${OUT}/b/${f} RESULT_VARIABLE diff)
   if(NOT diff EQUAL 0)
     message(FATAL_ERROR "${f} differs between two identical runs")

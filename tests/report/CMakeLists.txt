@@ -9,7 +9,7 @@ gtest_discover_tests(report_tests DISCOVERY_TIMEOUT 60)
 if(MOWERSIM_COMPONENT_TESTS)
   find_package(PNG REQUIRED)
   add_executable(report_browser_tests report_browser_test.cpp chromium.cpp)
-  target_link_libraries(report_browser_tests PRIVATE mowersim_cli PNG::PNG GTest::gtest GTest::gtest_main)
+  target_link_libraries(report_browser_tests PRIVATE mowersim_diagnose_cli mowersim_frf_cli mowersim_cli PNG::PNG GTest::gtest GTest::gtest_main)
   target_compile_definitions(report_browser_tests PRIVATE MOWERSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MOWERSIM_TEST_OUT="${CMAKE_BINARY_DIR}/test-out/report")
   foreach(n ${MOWERSIM_FMU_NAMES})

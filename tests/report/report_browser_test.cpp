@@ -15,6 +15,9 @@
 #include <numbers>
 #include <sstream>
 
+#include "master/cli/commands.hpp"
+#include "master/cli/diagnose_command.hpp"
+#include "master/cli/frf_command.hpp"
 #include "master/cli/modes_command.hpp"
 #include "master/report/report.hpp"
 #include "tests/report/chromium.hpp"
@@ -27,12 +30,12 @@ using nlohmann::json;
 
 const fs::path kOut = fs::path(MOWERSIM_TEST_OUT) / "browser";
 const fs::path kVehicles = fs::path(MOWERSIM_SOURCE_DIR) / "vehicles" / "mtr122";
+const fs::path kExample = fs::path(MOWERSIM_SOURCE_DIR) / "vehicles" / "example" / "rigid_body_on_tires.ssd";
 
 // What the test reads back from the page: per chart, the datasets' point counts and how many
 // of its canvas pixels are not the background; for the 3D view, the distinct colours on its
 // WebGL canvas (copied onto a 2D canvas) and the draw calls of the last frame.
-const char* kChecks = R"JS(
-(() => {
+const std::string kDrawn = R"JS(
   const r = window.mowersimReport;
   const inked = (canvas) => {
     const c = document.createElement('canvas');
@@ -47,20 +50,42 @@ const char* kChecks = R"JS(
     }
     return { ink: ink, colours: colours.size, width: c.width, height: c.height };
   };
-  return {
+  const drawn = {
     charts: r.stats.charts.map((s) => Object.assign({ kind: s.kind,
       points: s.chart.data.datasets.map((d) => d.data.length) }, inked(s.canvas))),
     views: r.stats.views.map((v) => Object.assign({ calls: v.renderer.info.render.calls }, inked(v.canvas))),
+  };
+)JS";
+// The full page's checks: what drew, the mode picker, the log-frequency toggle (it switches
+// every FRF chart's axis, and the screenshot shows it so) and the reference table.
+const std::string kChecks = "(() => {" + kDrawn + R"JS(
+  return Object.assign(drawn, {
     pickers: document.querySelectorAll('select[id^=mode-picker]').length,
-    // The log-frequency toggle switches every FRF chart's axis (the screenshot shows it so).
     logarithmic: (() => {
       document.getElementById('frf-logx').click();
       return r.stats.charts.filter((s) => s.kind.startsWith('frf') && s.chart.scales.x.type === 'logarithmic').length;
     })(),
     referenceRows: document.querySelectorAll('#modes table')[1] ? document.querySelectorAll('#modes table')[1].rows.length : 0,
-  };
+  });
 })()
 )JS";
+const std::string kDrawnOnly = "(() => {" + kDrawn + "return drawn; })()";
+
+// Every chart of a page visit of `kind` (a prefix), checked drawn: at least 1 % of its pixels
+// inked (axes, labels and curves) and, unless `points` is negative, every dataset with
+// `points` points. Returns their count.
+int drawn_charts(const json& charts, const std::string& kind, int points) {
+  int n = 0;
+  for (const auto& c : charts) {
+    if (c["kind"].get<std::string>().rfind(kind, 0) != 0) continue;
+    ++n;
+    EXPECT_GT(c["ink"].get<double>(), 0.01 * c["width"].get<double>() * c["height"].get<double>())
+        << c.dump();
+    if (points >= 0)
+      for (const auto& k : c["points"]) EXPECT_EQ(k.get<int>(), points) << c["kind"];
+  }
+  return n;
+}
 
 void write(const fs::path& file, const std::string& text) {
   fs::create_directories(file.parent_path());
@@ -166,6 +191,31 @@ class ReportInBrowser : public ::testing::Test {
     ro.reference = kVehicles / "table2.csv";
     write_report({kOut / "mtr122", kOut / "analytic", kOut / "measured", kOut / "diagnose"},
                  kOut / "full" / "report.html", ro);
+    // The pages that analyze (time histories of both couplings) and frf write, on the example.
+    cli::AnalyzeOptions ao;
+    ao.ssd = kExample;
+    ao.out = kOut / "analyze";
+    ao.stop_time = 1.0;
+    cli::analyze(ao);
+    cli::FrfOptions fo;
+    fo.ssd = kExample;
+    fo.out = kOut / "frf";
+    cli::run_frf(fo);
+    // The page that diagnose writes: the main job's blind case (4 kg at a rail node, 1 % noise).
+    cli::SynthesizeOptions so;
+    so.ssd = kVehicles / "mtr122.ssd";
+    so.effect = "added_mass:longeron_left.n30:4";
+    so.noise = 0.01;
+    so.seed = 3;
+    so.fmin_hz = 2.0;
+    so.resolution_hz = 0.1;
+    so.out = kOut / "diagnosis" / "measured";
+    cli::synthesize(so);
+    cli::DiagnoseOptions dop;
+    dop.ssd = so.ssd;
+    dop.measured = {so.out / "measured_level1.uff"};
+    dop.out = kOut / "diagnosis";
+    cli::diagnose(dop);
     browser_ = std::make_unique<test::HeadlessChromium>(kOut / "chromium");
   }
   static void TearDownTestSuite() { browser_.reset(); }
@@ -201,14 +251,8 @@ TEST_F(ReportInBrowser, FullVehicleOpensWithoutErrorsOfflineAndDrawsEveryPlotAnd
   // after and stabilisation diagram: 18 + 4 (one modes set: no MAC between sets).
   const json& charts = v.checks["charts"];
   ASSERT_EQ(charts.size(), 22u);
-  for (const auto& c : charts) {
-    // A drawn chart has its axes, labels and curves inked: at least 1 % of its pixels.
-    EXPECT_GT(c["ink"].get<double>(), 0.01 * c["width"].get<double>() * c["height"].get<double>())
-        << c.dump();
-    if (c["kind"].get<std::string>().rfind("frf", 0) == 0) {
-      for (const auto& n : c["points"]) EXPECT_EQ(n.get<int>(), 1000) << c["kind"];
-    }
-  }
+  EXPECT_EQ(drawn_charts(charts, "frf", 1000), 18);
+  EXPECT_EQ(drawn_charts(charts, "", -1), 22) << "every chart drawn";
   ASSERT_EQ(v.checks["views"].size(), 1u);
   const json& view = v.checks["views"][0];
   EXPECT_GT(view["calls"].get<int>(), 20)
@@ -238,6 +282,35 @@ TEST_F(ReportInBrowser, PageThatModesWritesOpensWithoutErrorsAndAnimates) {
   EXPECT_TRUE(v.errors.empty()) << joined(v.errors);
   EXPECT_TRUE(v.requests_outside.empty()) << joined(v.requests_outside);
   EXPECT_TRUE(v.checks["moved"].get<bool>()) << "the 3D view did not change in 400 ms of animation";
+}
+
+TEST_F(ReportInBrowser, PagesThatAnalyzeAndFrfWriteOpenWithoutErrorsAndDrawTheirPlots) {
+  // analyze: the six probes' time histories, strong coupling and co-simulation overlaid, 1 s
+  // every 1 ms.
+  const test::PageVisit a = test::visit(*browser_, kOut / "analyze" / "report.html", kDrawnOnly, true);
+  write(kOut / "analyze" / "report.png", a.png);
+  EXPECT_TRUE(a.errors.empty()) << joined(a.errors);
+  EXPECT_TRUE(a.requests_outside.empty()) << joined(a.requests_outside);
+  EXPECT_EQ(drawn_charts(a.checks["charts"], "transient", 1001), 6);
+  for (const auto& c : a.checks["charts"]) EXPECT_EQ(c["points"].size(), 2u) << "runs overlaid";
+  // frf: magnitude and phase at the six probes, 1 to 50 Hz every 0.05 Hz.
+  const test::PageVisit f = test::visit(*browser_, kOut / "frf" / "report.html", kDrawnOnly, true);
+  write(kOut / "frf" / "report.png", f.png);
+  EXPECT_TRUE(f.errors.empty()) << joined(f.errors);
+  EXPECT_TRUE(f.requests_outside.empty()) << joined(f.requests_outside);
+  EXPECT_EQ(drawn_charts(f.checks["charts"], "frf", 981), 12);
+}
+
+TEST_F(ReportInBrowser, PageThatDiagnoseWritesOverlaysMeasuredBaselineAndExtendedModel) {
+  const test::PageVisit v = test::visit(*browser_, kOut / "diagnosis" / "report.html", kDrawnOnly, true);
+  write(kOut / "diagnosis" / "report.png", v.png);
+  EXPECT_TRUE(v.errors.empty()) << joined(v.errors);
+  EXPECT_TRUE(v.requests_outside.empty()) << joined(v.requests_outside);
+  // Magnitude and phase at six probes, 2 to 50 Hz every 0.1 Hz: measured, baseline, extended.
+  EXPECT_EQ(drawn_charts(v.checks["charts"], "frf", 481), 12);
+  for (const auto& c : v.checks["charts"])
+    if (c["kind"].get<std::string>().rfind("frf", 0) == 0) EXPECT_EQ(c["points"].size(), 3u);
+  EXPECT_GE(drawn_charts(v.checks["charts"], "diagnosis", -1), 1) << "the candidates' chart";
 }
 
 TEST_F(ReportInBrowser, HarnessSeesConsoleErrorsAndRequestsThatWouldLeaveTheFile) {

@@ -180,6 +180,52 @@ TEST(ReportData, MalformedFrfTableNamesFileLineAndColumn) {
   }
 }
 
+TEST(ReportData, TimeHistoriesOfOneFolderAreOneSourceWithTheirRunsNamed) {
+  // analyze writes both couplings into one folder: one source, two runs, each probe's samples
+  // as written (metres), a --var column under its own header.
+  const fs::path d = fresh("analyze");
+  write(d / "transient_strong.csv", "time_s,P1_m,P2_m\n0,0,0\n0.5,-0.002,0.001\n1,-0.003,0.0015\n");
+  write(d / "transient_cosim.csv", "time_s,P1_m,P2_m\n0,0,0\n0.5,-0.0021,0.001\n1,-0.0031,0.0016\n");
+  write(d / "summary.txt", "mowersim analyze example\n");
+  const json r = collect_report_data({d});
+  ASSERT_EQ(r["transients"].size(), 2u);
+  const json& strong = r["transients"][0];
+  EXPECT_EQ(strong["source"], "analyze");
+  EXPECT_EQ(r["transients"][1]["source"], "analyze");
+  EXPECT_EQ(strong["run"], "strong coupling (IDA + KLU)");
+  EXPECT_EQ(r["transients"][1]["run"], "co-simulation");
+  ASSERT_EQ(strong["time_s"].size(), 3u);
+  EXPECT_DOUBLE_EQ(strong["time_s"][1].get<double>(), 0.5);
+  ASSERT_EQ(strong["curves"].size(), 2u);
+  EXPECT_EQ(strong["curves"][0]["name"], "P1");
+  EXPECT_EQ(strong["curves"][0]["unit"], "m");
+  EXPECT_DOUBLE_EQ(strong["curves"][0]["values"][2].get<double>(), -0.003);
+  EXPECT_DOUBLE_EQ(r["transients"][1]["curves"][1]["values"][2].get<double>(), 0.0016);
+  EXPECT_EQ(r["transients"][1]["summary"], "mowersim analyze example\n");
+
+  const fs::path v = fresh("simulate");
+  write(v / "cosim.csv", "time_s,P1_m,body.vz [m/s]\n0,0,0\n0.01,1e-4,0.02\n");
+  const json s = collect_report_data({v / "cosim.csv"});
+  ASSERT_EQ(s["transients"].size(), 1u);
+  EXPECT_TRUE(s["frf"].empty()) << "a time history read as an FRF table";
+  EXPECT_EQ(s["transients"][0]["run"], "co-simulation");
+  EXPECT_EQ(s["transients"][0]["curves"][1]["name"], "body.vz [m/s]");
+  EXPECT_EQ(s["transients"][0]["curves"][1]["unit"], "");
+}
+
+TEST(ReportData, MalformedTimeHistoryNamesFileAndLine) {
+  const fs::path d = fresh("bad_transient");
+  write(d / "strong.csv", "time_s,P1_m\n0,0\n0.1\n");
+  try {
+    collect_report_data({d});
+    FAIL() << "a time history with a short row was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("strong.csv:3: 1 fields, the header has 2"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(ReportPage, WritesThePageAndItsJsonAndTheDataSurvivesInlining) {
   const fs::path d = fresh("page");
   // A name that would end the <script> element early if it were not escaped.
