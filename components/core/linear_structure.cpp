@@ -215,34 +215,50 @@ void LinearStructureModel::assemble(StructuralModel structure, std::vector<Spars
   jacobian_.resize(2 * n + ny, 2 * n + nu);
   jacobian_.setFromTriplets(t.begin(), t.end());
 
-  // Modes for the exact co-simulation step.
-  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(
-      Eigen::MatrixXd(structure.stiffness), m);
+  // The modes of the exact co-simulation step are computed on its first use (modal_data):
+  // a dense generalized eigen-solution that model exchange, statics and linearization never
+  // need (it was a third of the time `mowersim modes` spent loading the vehicle).
+  modal_computed_ = false;
   modal_ok_ = false;
   cached_h_ = -1.0;
-  if (ges.info() == Eigen::Success) {
-    phi_ = ges.eigenvectors();
-    omega2_ = ges.eigenvalues().cwiseMax(0.0);
-    const Eigen::MatrixXd c_modal =
-        structure.damping.rows() == n
-            ? Eigen::MatrixXd(phi_.transpose() * Eigen::MatrixXd(structure.damping) * phi_)
-            : Eigen::MatrixXd::Zero(n, n);
-    modal_c_ = c_modal.diagonal();
-    // Proportional if the off-diagonal modal damping is negligible against the diagonal scale.
-    const double scale = std::max(c_modal.diagonal().cwiseAbs().maxCoeff(), 1e-300);
-    const double off =
-        (c_modal - Eigen::MatrixXd(c_modal.diagonal().asDiagonal())).cwiseAbs().maxCoeff();
-    modal_ok_ = off <= 1e-9 * scale;
-    phi_t_m_ = phi_.transpose() * m;
-    modal_b_ = phi_t_m_ * b;
-    modal_g_ = phi_t_m_ * g_;
-  }
   structure_ = std::move(structure);
   port_maps_ = std::move(port_maps);
 }
 
+void LinearStructureModel::modal_data() const {
+  modal_computed_ = true;
+  modal_ok_ = false;
+  const int n = num_dofs_;
+  const Eigen::MatrixXd m(structure_.mass);
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> ges(
+      Eigen::MatrixXd(structure_.stiffness), m);
+  if (ges.info() != Eigen::Success) return;
+  phi_ = ges.eigenvectors();
+  omega2_ = ges.eigenvalues().cwiseMax(0.0);
+  const Eigen::MatrixXd c_modal =
+      structure_.damping.rows() == n
+          ? Eigen::MatrixXd(phi_.transpose() * Eigen::MatrixXd(structure_.damping) * phi_)
+          : Eigen::MatrixXd::Zero(n, n);
+  modal_c_ = c_modal.diagonal();
+  // Proportional if the off-diagonal modal damping is negligible against the diagonal scale.
+  const double scale = std::max(c_modal.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+  const double off =
+      (c_modal - Eigen::MatrixXd(c_modal.diagonal().asDiagonal())).cwiseAbs().maxCoeff();
+  modal_ok_ = off <= 1e-9 * scale;
+  phi_t_m_ = phi_.transpose() * m;
+  // Phi^T M M^-1 T^T = Phi^T T^T, per port.
+  const int nu = static_cast<int>(ports_->size()) * kPortInputs;
+  modal_b_.resize(n, nu);
+  for (std::size_t p = 0; p < ports_->size(); ++p) {
+    modal_b_.middleCols((*ports_)[p].input_offset, kPortInputs) =
+        phi_.transpose() * Eigen::MatrixXd(port_maps_[p].transpose());
+  }
+  modal_g_ = phi_t_m_ * g_;
+}
+
 bool LinearStructureModel::advance_exact(double h, const Eigen::VectorXd& u,
                                          const Eigen::VectorXd& du, Eigen::VectorXd& x) const {
+  if (!modal_computed_) modal_data();
   if (!modal_ok_) return false;
   const int n = num_dofs_;
   if (h != cached_h_) {

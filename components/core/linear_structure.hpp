@@ -104,14 +104,17 @@ class LinearStructureModel : public Model {
   bool dense_ = true;
   Eigen::MatrixXd a_q_dense_, a_v_dense_, b_dense_;
   SparseMatrix jacobian_;
-  // Modal data for advance_exact (empty if C is not proportional).
-  bool modal_ok_ = false;
-  Eigen::MatrixXd phi_;      // mass-normalized modes, columns
-  Eigen::MatrixXd phi_t_m_;  // Phi^T M: modal coordinates from DOF
-  Eigen::MatrixXd modal_b_;  // Phi^T T^T
-  Eigen::VectorXd modal_g_;  // Phi^T f_gravity
-  Eigen::VectorXd omega2_;   // w_i^2, rad^2/s^2
-  Eigen::VectorXd modal_c_;  // c_i = phi_i^T C phi_i, 1/s
+  // Modal data for advance_exact (empty if C is not proportional), computed by modal_data() on
+  // the first exact step after assemble().
+  void modal_data() const;
+  mutable bool modal_computed_ = false;
+  mutable bool modal_ok_ = false;
+  mutable Eigen::MatrixXd phi_;      // mass-normalized modes, columns
+  mutable Eigen::MatrixXd phi_t_m_;  // Phi^T M: modal coordinates from DOF
+  mutable Eigen::MatrixXd modal_b_;  // Phi^T T^T
+  mutable Eigen::VectorXd modal_g_;  // Phi^T f_gravity
+  mutable Eigen::VectorXd omega2_;   // w_i^2, rad^2/s^2
+  mutable Eigen::VectorXd modal_c_;  // c_i = phi_i^T C phi_i, 1/s
   mutable double cached_h_ = -1.0;
   mutable std::vector<Eigen::Matrix4d> cached_exp_;
 };
