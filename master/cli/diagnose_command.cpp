@@ -1,5 +1,6 @@
 #include "master/cli/diagnose_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -10,6 +11,7 @@
 #include <sstream>
 
 #include "master/analysis/frf.hpp"
+#include "master/analysis/modal_id.hpp"
 #include "master/cli/checks.hpp"
 #include "master/cli/commands.hpp"
 #include "master/coupling/statics.hpp"
@@ -132,6 +134,216 @@ void write_model_frf(const diagnosis::ModalModel& model, const diagnosis::Diagno
   }
   io::write_file_atomically(file, csv.str());
 }
+// Rows of the model's outputs for a set's outputs (probe names; -1 where the model has none).
+std::vector<int> output_rows(const coupling::Descriptor& d, const std::vector<std::string>& outputs) {
+  std::vector<int> rows;
+  for (const auto& out : outputs) {
+    int row = -1;
+    for (std::size_t r = 0; r < d.output_names.size(); ++r)
+      if (d.output_names[r].substr(0, d.output_names[r].find('.')) == out) row = static_cast<int>(r);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+// The correlation of the model with the first measured set (docs/diagnosis.md, "Correlation"):
+// the set's modes identified by LSCF with their stabilisation diagram (docs/modal_id.md), each
+// paired with the model mode of the largest MAC at the measured outputs, before and after the
+// chosen change; frequency and damping errors, the MAC matrices, COMAC per probe; and per
+// probe the held-out FRF error in dB before and after. Added to `j`; an identification that
+// fails leaves a note instead.
+void add_correlation(nlohmann::json& j, const diagnosis::ModalModel& model,
+                     const diagnosis::Diagnosis& dg, const coupling::Descriptor& d,
+                     const diagnosis::MeasuredFrf& set, double fmin_hz, double fmax_hz) {
+  const std::vector<int> all_rows = output_rows(d, set.outputs);
+  int input = -1;
+  for (std::size_t i = 0; i < d.input_names.size(); ++i)
+    if (d.input_names[i] == set.input + ".force") input = static_cast<int>(i);
+  std::vector<int> used;  // set rows the model has
+  for (std::size_t k = 0; k < all_rows.size(); ++k)
+    if (all_rows[k] >= 0) used.push_back(static_cast<int>(k));
+  if (input < 0 || used.size() < 2) {
+    j["correlation_note"] = "no correlation: fewer than two measured outputs the model has";
+    return;
+  }
+  std::vector<int> rows;
+  for (int k : used) rows.push_back(all_rows[k]);
+  const double lo = fmin_hz > 0 ? fmin_hz : set.frequency_hz.front();
+  const double hi = fmax_hz > 0 ? fmax_hz : set.frequency_hz.back();
+
+  // Per probe: the held-out lines' RMS dB error, before and after.
+  const std::vector<int> no_causes;
+  const std::vector<std::vector<double>> no_parameters;
+  const std::vector<int>& chosen = dg.chosen ? dg.chosen->causes : no_causes;
+  const auto& chosen_p = dg.chosen ? dg.chosen->parameters : no_parameters;
+  std::vector<double> held;
+  std::vector<int> held_index;
+  for (std::size_t i = 1; i < set.frequency_hz.size(); i += 2) {
+    if (set.frequency_hz[i] < lo || set.frequency_hz[i] > hi) continue;
+    held.push_back(set.frequency_hz[i]);
+    held_index.push_back(static_cast<int>(i));
+  }
+  const Eigen::MatrixXcd measured = set.receptance();
+  if (!held.empty()) {
+    const Eigen::MatrixXcd before =
+        diagnosis::model_receptance(model, dg.library, {}, {}, 0, rows, input, held);
+    const Eigen::MatrixXcd after =
+        diagnosis::model_receptance(model, dg.library, chosen, chosen_p, 0, rows, input, held);
+    for (std::size_t k = 0; k < used.size(); ++k) {
+      double sb = 0.0, sa = 0.0;
+      int n = 0;
+      for (std::size_t i = 0; i < held.size(); ++i) {
+        const double m = std::abs(measured(used[k], held_index[i]));
+        if (!(m > 0.0)) continue;
+        const double eb = 20.0 * std::log10(std::abs(before(static_cast<int>(k), static_cast<int>(i))) / m);
+        const double ea = 20.0 * std::log10(std::abs(after(static_cast<int>(k), static_cast<int>(i))) / m);
+        sb += eb * eb, sa += ea * ea, ++n;
+      }
+      if (n == 0) continue;
+      j["discrepancies"].push_back({{"quantity", "FRF error, dB RMS (held-out lines)"},
+                                    {"probe", set.outputs[used[k]]},
+                                    {"measured", nullptr},
+                                    {"simulated", nullptr},
+                                    {"error", std::sqrt(sb / n)},
+                                    {"error_after", std::sqrt(sa / n)}});
+    }
+  }
+
+  // The measured modes.
+  analysis::MeasuredFrf mf;
+  mf.type = set.quantity == analysis::FrfQuantity::mobility      ? analysis::FrfType::mobility
+            : set.quantity == analysis::FrfQuantity::accelerance ? analysis::FrfType::accelerance
+                                                                 : analysis::FrfType::receptance;
+  for (std::size_t i = 0; i < set.frequency_hz.size(); ++i) {
+    if (set.frequency_hz[i] < lo || set.frequency_hz[i] > hi) continue;
+    mf.frequency_hz.push_back(set.frequency_hz[i]);
+    Eigen::MatrixXcd h(used.size(), 1);
+    for (std::size_t k = 0; k < used.size(); ++k) h(static_cast<int>(k), 0) = set.h(used[k], static_cast<int>(i));
+    mf.h.push_back(h);
+  }
+  analysis::ModalIdResult id;
+  analysis::ModalIdOptions opt;
+  opt.order_max = std::min(60, static_cast<int>(mf.frequency_hz.size()) - 1);
+  try {
+    id = analysis::identify_modes(mf, opt);
+  } catch (const std::exception& e) {
+    j["correlation_note"] = std::string("no correlation: the identification failed: ") + e.what();
+    return;
+  }
+  nlohmann::json st = {{"orders", nlohmann::json::array()}, {"poles", nlohmann::json::array()}};
+  for (const auto& o : id.diagram.orders) {
+    st["orders"].push_back(o.order);
+    for (const auto& p : o.poles) {
+      st["poles"].push_back({{"order", o.order}, {"frequency_hz", p.frequency_hz},
+                             {"damping_ratio", p.damping_ratio}, {"stable", p.stable()}});
+    }
+  }
+  j["stabilisation"] = st;
+
+  // The model's modes in the band (10 % beyond it), with their shapes at the measured outputs.
+  struct ModelMode {
+    double f, zeta;
+    Eigen::VectorXcd shape;
+  };
+  auto model_modes = [&](const std::vector<int>& causes, const std::vector<std::vector<double>>& p) {
+    const diagnosis::ModalResponse r = diagnosis::model_response(model, dg.library, causes, p, 0, input);
+    std::vector<ModelMode> out;
+    for (int k = 0; k < r.poles.size(); ++k) {
+      const std::complex<double> s = r.poles[k];
+      const double f = std::abs(s) / (2 * std::numbers::pi);
+      if (s.imag() <= 0.0 || f < 0.9 * lo || f > 1.1 * hi) continue;
+      Eigen::VectorXcd shape(rows.size());
+      for (std::size_t q = 0; q < rows.size(); ++q) shape[static_cast<int>(q)] = r.c_modal(rows[q], k);
+      out.push_back({f, -s.real() / std::abs(s), shape});
+    }
+    std::sort(out.begin(), out.end(), [](const ModelMode& a, const ModelMode& b) { return a.f < b.f; });
+    return out;
+  };
+  const std::vector<ModelMode> before = model_modes({}, {});
+  const std::vector<ModelMode> after = model_modes(chosen, chosen_p);
+  auto hz = [](double f) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.2f Hz", f);
+    return std::string(b);
+  };
+  nlohmann::json rows_json = nlohmann::json::array();
+  for (const auto& m : id.modes) rows_json.push_back(hz(m.frequency_hz));
+  j["mac_rows"] = rows_json;
+  j["identified_modes"] = nlohmann::json::array();
+  for (const auto& m : id.modes) {
+    j["identified_modes"].push_back({{"frequency_hz", m.frequency_hz}, {"damping_ratio", m.damping_ratio},
+                                     {"stability_count", m.stability_count}});
+  }
+  std::vector<std::vector<int>> pair(2, std::vector<int>(id.modes.size(), -1));
+  int side = 0;
+  for (const auto* set_modes : {&before, &after}) {
+    nlohmann::json mac = nlohmann::json::array(), columns = nlohmann::json::array();
+    for (const auto& m : *set_modes) columns.push_back(hz(m.f));
+    for (std::size_t r = 0; r < id.modes.size(); ++r) {
+      nlohmann::json row = nlohmann::json::array();
+      double best = -1.0;
+      for (std::size_t c = 0; c < set_modes->size(); ++c) {
+        const double v = analysis::modal_assurance(id.modes[r].shape, (*set_modes)[c].shape);
+        row.push_back(v);
+        if (v > best) best = v, pair[side][r] = static_cast<int>(c);
+      }
+      mac.push_back(row);
+    }
+    j[side == 0 ? "mac_before" : "mac_after"] = mac;
+    j[side == 0 ? "mac_columns_before" : "mac_columns_after"] = columns;
+    ++side;
+  }
+  // Mode pairs and the frequency discrepancies.
+  j["mode_pairs"] = nlohmann::json::array();
+  for (std::size_t r = 0; r < id.modes.size(); ++r) {
+    const auto& m = id.modes[r];
+    nlohmann::json pj = {{"measured_hz", m.frequency_hz}, {"measured_damping", m.damping_ratio}};
+    for (int sd = 0; sd < 2; ++sd) {
+      const auto& list = sd == 0 ? before : after;
+      const int c = pair[sd][r];
+      const std::string tag = sd == 0 ? "before" : "after";
+      if (c < 0) continue;
+      pj[tag + "_hz"] = list[c].f;
+      pj[tag + "_damping"] = list[c].zeta;
+      pj[tag + "_mac"] = analysis::modal_assurance(m.shape, list[c].shape);
+      pj[tag + "_error"] = (list[c].f - m.frequency_hz) / m.frequency_hz;
+    }
+    j["mode_pairs"].push_back(pj);
+    if (pj.contains("before_hz")) {
+      j["discrepancies"].push_back({{"quantity", "frequency, Hz"},
+                                    {"mode", hz(m.frequency_hz)},
+                                    {"measured", m.frequency_hz},
+                                    {"simulated", pj["before_hz"]},
+                                    {"error", pj["before_error"]},
+                                    {"error_after", pj.value("after_error", nlohmann::json())}});
+    }
+  }
+  // COMAC per probe over the pairs, each simulated shape scaled to its measured one.
+  j["comac"] = nlohmann::json::array();
+  for (std::size_t q = 0; q < rows.size(); ++q) {
+    nlohmann::json cj = {{"probe", set.outputs[used[q]]}};
+    for (int sd = 0; sd < 2; ++sd) {
+      const auto& list = sd == 0 ? before : after;
+      std::complex<double> cross = 0.0;
+      double mm = 0.0, ss = 0.0;
+      for (std::size_t r = 0; r < id.modes.size(); ++r) {
+        const int c = pair[sd][r];
+        if (c < 0) continue;
+        const Eigen::VectorXcd& psi = id.modes[r].shape;
+        const Eigen::VectorXcd& phi = list[c].shape;
+        const std::complex<double> den = phi.squaredNorm();
+        if (std::abs(den) == 0.0) continue;
+        const std::complex<double> msf = phi.dot(psi) / den;  // phi^H psi / phi^H phi
+        const std::complex<double> a = psi[static_cast<int>(q)], b = msf * phi[static_cast<int>(q)];
+        cross += a * std::conj(b);
+        mm += std::norm(a), ss += std::norm(b);
+      }
+      cj[sd == 0 ? "before" : "after"] = mm > 0 && ss > 0 ? std::norm(cross) / (mm * ss) : 0.0;
+    }
+    j["comac"].push_back(cj);
+  }
+}
+
 }  // namespace
 
 int diagnose(const DiagnoseOptions& o) {
@@ -246,10 +458,15 @@ int diagnose(const DiagnoseOptions& o) {
     const auto& [c, score] = dg.sensitivity[i];
     j["sensitivity"].push_back({{"kind", dg.library[c].kind}, {"location", dg.library[c].location}, {"score", score}});
   }
-  // Per-probe discrepancies: the held-out error of each response, before and after.
+  // Discrepancies, identified modes, MAC and COMAC (docs/diagnosis.md, "Correlation").
+  j["discrepancies"] = nlohmann::json::array();
+  const auto tc = std::chrono::steady_clock::now();
+  add_correlation(j, model, dg, base.d, sets.front(), o.fmin_hz, o.fmax_hz);
+  const double correlation_s = since(tc);
   j["timing_s"] = {{"load_statics_linearize", base.load_s}, {"modal_model", model_s},
                    {"sensitivities", dg.seconds_sensitivity}, {"fits", dg.seconds_fits},
-                   {"pairs", dg.seconds_pairs}, {"diagnosis", diagnose_s}, {"total", since(t0)}};
+                   {"pairs", dg.seconds_pairs}, {"diagnosis", diagnose_s},
+                   {"correlation", correlation_s}, {"total", since(t0)}};
   j["modal_model"] = {{"fcut_hz", fcut}, {"modes", model.s.size()}, {"rigid_left_out", model.num_rigid}};
 
   // The extended system.
@@ -305,6 +522,31 @@ int diagnose(const DiagnoseOptions& o) {
     if (rank > 15) break;
   }
   md << "\nBaseline held-out error " << fixed(dg.error_before_db, 3) << " dB. Method and limits: docs/diagnosis.md.\n";
+  if (j.contains("mode_pairs") && !j["mode_pairs"].empty()) {
+    md << "\n## Correlation with the modes identified from `" << sets.front().file.filename().string()
+       << "` (LSCF, docs/modal_id.md)\n\n| measured (Hz) | damping | baseline (Hz) | error | MAC | extended (Hz) | error | MAC |\n"
+          "|---|---|---|---|---|---|---|---|\n";
+    auto cell = [&](const nlohmann::json& p, const std::string& key, double scale, int digits) {
+      return p.contains(key) ? fixed(scale * p[key].get<double>(), digits) : std::string("-");
+    };
+    for (const auto& p : j["mode_pairs"]) {
+      md << "| " << cell(p, "measured_hz", 1, 3) << " | " << cell(p, "measured_damping", 1, 4) << " | "
+         << cell(p, "before_hz", 1, 3) << " | " << cell(p, "before_error", 100, 2) << " % | "
+         << cell(p, "before_mac", 1, 3) << " | " << cell(p, "after_hz", 1, 3) << " | "
+         << cell(p, "after_error", 100, 2) << " % | " << cell(p, "after_mac", 1, 3) << " |\n";
+    }
+    md << "\nCOMAC per probe (baseline -> extended):";
+    for (const auto& c : j["comac"])
+      md << " " << c["probe"].get<std::string>() << " " << fixed(c["before"].get<double>(), 3) << " -> "
+         << fixed(c["after"].get<double>(), 3) << ";";
+    md << "\n";
+  } else if (j.contains("correlation_note")) {
+    md << "\n" << j["correlation_note"].get<std::string>() << "\n";
+  }
+  md << "\n## Plots\n\n`report.html` beside this file (open it from disk, no network): per probe the "
+        "measured FRF with the baseline and the extended model overlaid (magnitude and phase), the "
+        "MAC matrices before and after, the stabilisation diagram of the identification and the "
+        "ranked candidates.\n";
   md << "\nTime: " << fixed(since(t0), 2) << " s (load, statics, linearization " << fixed(base.load_s, 2)
      << " s; modal model " << fixed(model_s, 2) << " s; sensitivities " << fixed(dg.seconds_sensitivity, 2)
      << " s; fits " << fixed(dg.seconds_fits, 2) << " s; pairs " << fixed(dg.seconds_pairs, 2) << " s).\n";

@@ -295,6 +295,14 @@ Eigen::MatrixXcd model_receptance(const ModalModel& model, const std::vector<Cau
   return h;
 }
 
+ModalResponse model_response(const ModalModel& model, const std::vector<Cause>& library,
+                             const std::vector<int>& causes,
+                             const std::vector<std::vector<double>>& parameters, int level,
+                             int input) {
+  Problem pb{model, library, input, {}, {}};
+  return pb.response(causes, parameters, level);
+}
+
 Diagnosis diagnose(const system::SystemSpec& spec, const coupling::Descriptor& d, const ModalModel& model,
                    const std::vector<MeasuredFrf>& sets, const DiagnosisOptions& options) {
   if (sets.empty()) throw std::runtime_error("diagnose: no measured FRF");

@@ -81,4 +81,11 @@ Eigen::MatrixXcd model_receptance(const ModalModel& model, const std::vector<Cau
                                   const std::vector<int>& output_rows, int input,
                                   const std::vector<double>& frequency_hz);
 
+// The model's modal response (poles, their contributions at every model output) for the causes
+// at their values: the shapes that the correlation with identified modes compares.
+ModalResponse model_response(const ModalModel& model, const std::vector<Cause>& library,
+                             const std::vector<int>& causes,
+                             const std::vector<std::vector<double>>& parameters, int level,
+                             int input);
+
 }  // namespace mowersim::diagnosis

@@ -377,7 +377,8 @@
       const m = chart(card, 'frf-magnitude', {
         type: 'line',
         data: { datasets: entries.map((e, i) => line(e, magnitude[i].db)) },
-        options: { parsing: false, scales: { x: Object.assign({}, xAxis), y: { type: 'linear', title: { display: true, text: 'magnitude (dB)' } } } },
+        // reverse: the legend in the sources' order, whatever their drawing order.
+        options: { parsing: false, plugins: { legend: { reverse: true } }, scales: { x: Object.assign({}, xAxis), y: { type: 'linear', title: { display: true, text: 'magnitude (dB)' } } } },
       });
       const ph = chart(card, 'frf-phase', {
         type: 'line',
@@ -444,7 +445,7 @@
           label: (several ? e.run.source + ': ' : '') + e.run.run, order: -i,
           data: e.run.time_s.map((x, i) => ({ x: x, y: mm ? 1e3 * e.curve.values[i] : e.curve.values[i] })),
           borderColor: e.colour, borderDash: e.dash, borderWidth: 1.2, pointRadius: 0 })) },
-        options: { parsing: false, scales: {
+        options: { parsing: false, plugins: { legend: { reverse: true } }, scales: {
           x: { type: 'linear', title: { display: true, text: 'time (s)' } },
           y: { type: 'linear', title: { display: true, text: mm ? c0.quantity + ' (mm)' : c0.quantity } } } },
       });
@@ -546,9 +547,22 @@
       if (summary.length) table(card, ['', 'value'], summary, ['text', 'text']);
       if (d.discrepancies && d.discrepancies.length) {
         el('h3', { text: 'Discrepancies' }, card);
-        table(card, ['quantity', 'mode / probe', 'measured', 'simulated', 'error'],
-          d.discrepancies.map((x) => [value(x.quantity), value(x.mode !== undefined ? x.mode : x.probe), value(x.measured), value(x.simulated), value(x.error)]),
+        const after = d.discrepancies.some((x) => x.error_after !== undefined);
+        table(card, ['quantity', 'mode / probe', 'measured', 'simulated', 'error'].concat(after ? ['error after'] : []),
+          d.discrepancies.map((x) => [value(x.quantity), value(x.mode !== undefined ? x.mode : x.probe), value(x.measured), value(x.simulated), value(x.error)]
+            .concat(after ? [value(x.error_after)] : [])),
           ['text', 'text']);
+      }
+      if (d.mode_pairs && d.mode_pairs.length) {
+        el('h3', { text: 'Identified modes (LSCF) paired with the model by MAC' }, card);
+        const pct = (v) => (v === undefined || v === null ? '—' : (100 * v).toFixed(2) + ' %');
+        table(card, ['measured (Hz)', 'damping', 'before (Hz)', 'error', 'MAC', 'after (Hz)', 'error', 'MAC'],
+          d.mode_pairs.map((m) => [fixed(m.measured_hz, 2), fixed(m.measured_damping, 4), fixed(m.before_hz, 2), pct(m.before_error), fixed(m.before_mac, 3),
+            fixed(m.after_hz, 2), pct(m.after_error), fixed(m.after_mac, 3)]));
+      }
+      if (d.comac && d.comac.length) {
+        el('h3', { text: 'COMAC per probe' }, card);
+        table(card, ['probe', 'before', 'after'], d.comac.map((c) => [c.probe, fixed(c.before, 3), fixed(c.after, 3)]), ['text']);
       }
       if (d.candidates && d.candidates.length) {
         el('h3', { text: 'Candidate causes, ranked' }, card);
@@ -558,7 +572,10 @@
           ['', 'text', 'text', 'text']);
         const named = d.candidates.map((c, i) => (i + 1) + ': ' + (c.kind || '') + (c.location ? ' @ ' + c.location : ''));
         const sets = [{ label: 'error after', data: d.candidates.map((c) => c.error_after === undefined ? null : c.error_after), backgroundColor: '#2a6fb0' }];
-        if (d.error_before !== undefined) sets.push({ type: 'line', label: 'error before', data: d.candidates.map(() => d.error_before), borderColor: '#b00020', pointRadius: 0, borderDash: [6, 4] });
+        // The candidates' error is measured on the held-out lines, noise included: set against
+        // the baseline's error in that same measure when the diagnosis gives it.
+        const before = d.measured_error_before !== undefined ? d.measured_error_before : d.error_before;
+        if (before !== undefined) sets.push({ type: 'line', label: 'error before', data: d.candidates.map(() => before), borderColor: '#b00020', pointRadius: 0, borderDash: [6, 4] });
         chart(card, 'diagnosis-candidates', { type: 'bar', data: { labels: named, datasets: sets }, options: { scales: { y: { beginAtZero: true, title: { display: true, text: 'error' } } } } });
       }
       const macs = el('div', { class: 'row' }, card);
@@ -566,7 +583,7 @@
         if (Array.isArray(d[key]) && d[key].length) {
           const box = el('div', {}, macs);
           el('h3', { text: title + ' (rows: measured, columns: simulated)' }, box);
-          heatmap(box, asMatrix(d[key], title));
+          heatmap(box, asMatrix(d[key], title, d.mac_rows, d[key === 'mac_before' ? 'mac_columns_before' : 'mac_columns_after']));
         }
       }
       if (d.stabilisation && d.stabilisation.poles && d.stabilisation.poles.length) {

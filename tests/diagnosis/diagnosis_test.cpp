@@ -9,6 +9,7 @@
 // Release only (MOWERSIM_COMPONENT_TESTS): each case loads the vehicle's FMUs twice.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -220,6 +221,39 @@ TEST(Diagnose, ControlWithoutEffectGivesNoSignificantDiscrepancy) {
   EXPECT_FALSE(j["significant"].get<bool>());
   EXPECT_TRUE(j["cause"].is_null());
   fs::remove_all(j["_dir"].get<std::string>());
+}
+
+// The correlation of diagnosis.json (docs/diagnosis.md, "Correlation") on the main job's case
+// (4 kg at a rail node, 1 % noise): the modes that LSCF identifies from the "measured" FRFs
+// against the eigenvalues of the truth system (synthesize's edited .ssd, through the FMUs);
+// the extended model's pairs closer to them than the baseline's.
+TEST(Diagnose, IdentifiedModesMatchTheTruthSystemAndTheExtendedModelPairsCloser) {
+  const nlohmann::json j = run_case("added_mass:longeron_left.n30:4", 0.01, 3);
+  const fs::path dir = j["_dir"].get<std::string>();
+  const Linear truth = linearize(dir / "measured" / "truth_level1" / "system.ssd");
+  coupling::SparseModalOptions mo;
+  mo.fmax_hz = 50.0;
+  std::vector<double> truth_hz;
+  for (const auto& m : coupling::sparse_modes(truth.d, mo))
+    if (!m.rigid && m.natural_frequency_hz > 2.0) truth_hz.push_back(m.natural_frequency_hz);
+  ASSERT_GE(j["mode_pairs"].size(), 6u);
+  double worst_before = 0.0, worst_after = 0.0;
+  for (const auto& p : j["mode_pairs"]) {
+    const double f = p["measured_hz"].get<double>();
+    double nearest = 1e9;
+    for (double t : truth_hz) nearest = std::abs(t - f) < std::abs(nearest - f) ? t : nearest;
+    // Identification from noisy FRFs: within 0.2 % of the truth's natural frequency.
+    EXPECT_NEAR(f, nearest, 2e-3 * nearest) << "identified mode at " << f << " Hz";
+    worst_before = std::max(worst_before, std::abs(p["before_error"].get<double>()));
+    worst_after = std::max(worst_after, std::abs(p["after_error"].get<double>()));
+    EXPECT_GE(p["after_mac"].get<double>(), p["before_mac"].get<double>() - 0.01) << f << " Hz";
+  }
+  EXPECT_GT(worst_before, 0.005) << "the 4 kg moves a mode by more than 0.5 %";
+  EXPECT_LT(worst_after, 0.2 * worst_before);
+  ASSERT_EQ(j["comac"].size(), 6u);
+  for (const auto& c : j["comac"]) EXPECT_GT(c["after"].get<double>(), 0.99) << c.dump();
+  ASSERT_TRUE(j["stabilisation"]["poles"].size() > 0);
+  fs::remove_all(dir);
 }
 
 TEST(Diagnose, BlindSeed1LowNoise) { expect_found(1, 0.01); }
