@@ -12,7 +12,7 @@ add_dependencies(fmu_bench TimoshenkoBeam_fmu CraigBamptonPlate_fmu)
 
 # The analytic FRF on a system (docs/frf.md).
 add_executable(frf_bench frf_bench.cpp)
-target_link_libraries(frf_bench PRIVATE mowersim_frf mowersim_system)
+target_link_libraries(frf_bench PRIVATE mowersim_frf mowersim_diagnosis mowersim_system)
 foreach(n ${MOWERSIM_FMU_NAMES})
   add_dependencies(frf_bench ${n}_fmu)
 endforeach()

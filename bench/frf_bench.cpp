@@ -1,8 +1,9 @@
 // Timing of the analytic FRF (docs/frf.md): a system (.ssd) at its static equilibrium,
 // linearized, then H(jw) = C (jw E - A)^-1 B of every probe to one probe's force at N lines
 // between 0.05 and 50 Hz, repeated; wall time per call and peak resident memory from getrusage.
-//   frf_bench SYSTEM.ssd [INPUT_PROBE=P2] [LINES=1000] [REPEATS=5] [SOLVER=hessenberg|sparse_lu]
-// (the hessenberg time includes its one-time reduction).
+//   frf_bench SYSTEM.ssd [INPUT_PROBE=P2] [LINES=1000] [REPEATS=5] [SOLVER=hessenberg|sparse_lu|modal]
+// (the hessenberg time includes its one-time reduction; modal: `mowersim frf --solver modal`'s
+// model, the modes to 400 Hz both sides and the residual, then the lines; both times printed).
 #include <sys/resource.h>
 
 #include <chrono>
@@ -12,6 +13,7 @@
 #include "master/analysis/frf.hpp"
 #include "master/coupling/fmu_subsystem.hpp"
 #include "master/coupling/statics.hpp"
+#include "master/diagnosis/diagnose.hpp"
 #include "master/system/ssd_reader.hpp"
 
 int main(int argc, char** argv) {
@@ -41,16 +43,26 @@ int main(int argc, char** argv) {
     if (column < 0) throw std::runtime_error("no probe " + input);
     d.b = coupling::SparseMatrix(d.b.col(column));
     const std::vector<double> f = analysis::frequency_lines(0.05, 50.0, lines);
-    double best = 1e300, total = 0.0;
+    double best = 1e300, total = 0.0, best_lines = 1e300;
+    std::vector<int> rows(d.output_names.size());
+    for (std::size_t r = 0; r < rows.size(); ++r) rows[r] = static_cast<int>(r);
     for (int r = 0; r < repeats; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
-      const analysis::FrfSet s =
-          analysis::analytic_frf(d, f, analysis::FrfQuantity::mobility, solver);
+      std::size_t got = 0;
+      if (solver_name == "modal") {
+        const diagnosis::ModalModel m = diagnosis::modal_model(d, 400.0);
+        const auto t1 = std::chrono::steady_clock::now();
+        got = diagnosis::model_receptance(m, {}, {}, {}, 0, rows, 0, f).cols();
+        best_lines = std::min(
+            best_lines, std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
+      } else {
+        got = analysis::analytic_frf(d, f, analysis::FrfQuantity::mobility, solver).h.size();
+      }
       const double dt =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       best = std::min(best, dt);
       total += dt;
-      if (s.h.size() != f.size()) return 1;
+      if (got != f.size()) return 1;
     }
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
@@ -60,6 +72,7 @@ int main(int argc, char** argv) {
     std::printf(
         "analytic FRF (%s), %d lines x %zu outputs x 1 input: best %.4f s, mean %.4f s over %d\n",
         solver_name.c_str(), lines, d.output_names.size(), best, total / repeats, repeats);
+    if (solver_name == "modal") std::printf("  of which the lines alone: best %.4f s\n", best_lines);
     std::printf("peak resident memory: %.1f MB\n", static_cast<double>(u.ru_maxrss) / 1024.0);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "frf_bench: error: %s\n", e.what());

@@ -49,7 +49,7 @@ target_link_libraries(mowersim_frf PUBLIC mowersim_analysis mowersim_coupling)
 # The `frf` command (master/cli/frf_command.hpp): registered by main.cpp through
 # add_frf_command; built as a library so its tests need no main.
 add_library(mowersim_frf_cli STATIC cli/frf_command.cpp)
-target_link_libraries(mowersim_frf_cli PUBLIC mowersim_frf mowersim_system mowersim_cli CLI11::CLI11)
+target_link_libraries(mowersim_frf_cli PUBLIC mowersim_frf mowersim_diagnosis mowersim_system mowersim_cli CLI11::CLI11)
 
 # The diagnosis from measured data (docs/diagnosis.md): modal model, cause library, fits.
 add_library(mowersim_diagnosis STATIC diagnosis/modal_model.cpp diagnosis/causes.cpp

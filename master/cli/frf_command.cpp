@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -16,6 +17,7 @@
 #include "master/coupling/named_output.hpp"
 #include "master/coupling/statics.hpp"
 #include "master/coupling/strong_coupling.hpp"
+#include "master/diagnosis/diagnose.hpp"
 #include "master/io/atomic_file.hpp"
 #include "master/report/report.hpp"
 #include "master/io/uff58.hpp"
@@ -213,6 +215,71 @@ FrfResult sweep_frf(const FrfOptions& o, coupling::Assembly& a, const ShakerAt& 
   return r;
 }
 
+// The analytic FRF by modal superposition (docs/frf.md, "Modal superposition"): the descriptor's
+// modes up to max(8 fmax, 400 Hz), both sides, plus the exact residual of the rest at a real
+// shift (diagnosis::modal_model), at every line; then the exact solve (sparse LU) at five lines
+// spread over the band, and the largest |H_modal - H_exact| / |H_exact| there goes into `words`
+// with the model's size and the time of each part. `d` has one input column.
+std::vector<std::vector<Complex>> modal_frf(const coupling::Descriptor& d,
+                                            const std::vector<double>& lines,
+                                            const std::vector<int>& outputs,
+                                            analysis::FrfQuantity quantity, double fmax_hz,
+                                            std::string& words) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double fcut = std::max(8.0 * fmax_hz, 400.0);
+  const diagnosis::ModalModel model = diagnosis::modal_model(d, fcut);
+  const auto t1 = std::chrono::steady_clock::now();
+  auto in_quantity = [&](Complex receptance, double f) {
+    const double w = 2 * std::numbers::pi * f;
+    switch (quantity) {
+      case analysis::FrfQuantity::mobility:
+        return receptance * Complex(0.0, w);
+      case analysis::FrfQuantity::accelerance:
+        return receptance * (-w * w);
+      default:
+        return receptance;
+    }
+  };
+  const Eigen::MatrixXcd h = diagnosis::model_receptance(model, {}, {}, {}, 0, outputs, 0, lines);
+  std::vector<std::vector<Complex>> curves(outputs.size(), std::vector<Complex>(lines.size()));
+  for (std::size_t k = 0; k < outputs.size(); ++k)
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      curves[k][i] = in_quantity(h(static_cast<int>(k), static_cast<int>(i)), lines[i]);
+  const auto t2 = std::chrono::steady_clock::now();
+  std::vector<double> check;
+  for (int k = 0; k < 5; ++k) {
+    const double f = lines[static_cast<std::size_t>(std::lround(k * (lines.size() - 1) / 4.0))];
+    if (check.empty() || f != check.back()) check.push_back(f);
+  }
+  const analysis::FrfSet exact =
+      analysis::analytic_frf(d, check, analysis::FrfQuantity::receptance, analysis::FrfSolver::sparse_lu);
+  const Eigen::MatrixXcd hc = diagnosis::model_receptance(model, {}, {}, {}, 0, outputs, 0, check);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < check.size(); ++i) {
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+      const Complex e = exact.h[i](outputs[k], 0);
+      if (std::abs(e) > 0.0)
+        worst = std::max(worst, std::abs(hc(static_cast<int>(k), static_cast<int>(i)) - e) / std::abs(e));
+    }
+  }
+  const auto t3 = std::chrono::steady_clock::now();
+  auto ms = [](auto a, auto b) { return 1e3 * std::chrono::duration<double>(b - a).count(); };
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "analytic (modal: %d modes to %g Hz + residual at s0 = %g 1/s, %.0f ms, lines %.1f "
+                "ms; against the exact solve at %zu lines the largest |dH|/|H| is %.2g, %.0f ms)",
+                static_cast<int>(model.s.size()), fcut, model.shift, ms(t0, t1), ms(t1, t2),
+                check.size(), worst, ms(t2, t3));
+  words = buf;
+  if (worst > 1e-2) {
+    std::fprintf(stderr,
+                 "mowersim: warning: the modal FRF differs from the exact solve by up to %.2g "
+                 "(|dH|/|H|) at the check lines; --solver hessenberg gives the exact one\n",
+                 worst);
+  }
+  return curves;
+}
+
 }  // namespace
 
 int run_frf(const FrfOptions& o) {
@@ -301,13 +368,17 @@ int run_frf(const FrfOptions& o) {
     // Only the input column is needed.
     d.b = coupling::SparseMatrix(d.b.col(input));
     d.input_names = {d.input_names[input]};
-    const analysis::FrfSolver solver =
-        o.solver == "sparse_lu" ? analysis::FrfSolver::sparse_lu : analysis::FrfSolver::hessenberg;
     start = std::chrono::steady_clock::now();  // the FRF's own time, after the linearization
-    const analysis::FrfSet frf = analytic_frf(d, lines, quantity, solver);
     result.lines = lines;
-    for (int p : outputs) result.curves.push_back(frf.curve(p, 0));
-    result.method_words = "analytic (" + o.solver + ")";
+    if (o.solver == "modal") {
+      result.curves = modal_frf(d, lines, outputs, quantity, o.fmax_hz, result.method_words);
+    } else {
+      const analysis::FrfSolver solver =
+          o.solver == "sparse_lu" ? analysis::FrfSolver::sparse_lu : analysis::FrfSolver::hessenberg;
+      const analysis::FrfSet frf = analytic_frf(d, lines, quantity, solver);
+      for (int p : outputs) result.curves.push_back(frf.curve(p, 0));
+      result.method_words = "analytic (" + o.solver + ")";
+    }
     num_states = d.num_states;
     num_multipliers = d.num_multipliers;
   }
@@ -409,9 +480,10 @@ void add_frf_command(CLI::App& app, FrfOptions& options, CLI::App*& cmd) {
       ->capture_default_str();
   cmd->add_option(
          "--solver", o->solver,
-         "analytic: hessenberg (one reduction, O(n^2) per line) or sparse_lu (one sparse LU per "
-         "line)")
-      ->check(CLI::IsMember({"hessenberg", "sparse_lu"}))
+         "analytic: hessenberg (one reduction, O(n^2) per line), sparse_lu (one sparse LU per "
+         "line), both exact; or modal (modes to max(8 fmax, 400 Hz) + residual, checked against "
+         "the exact solve at 5 lines)")
+      ->check(CLI::IsMember({"hessenberg", "sparse_lu", "modal"}))
       ->capture_default_str();
   cmd->add_option("--quantity", o->quantity, "receptance, mobility or accelerance")
       ->check(CLI::IsMember({"receptance", "mobility", "accelerance"}))

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -91,6 +92,43 @@ class ShiftInvertOperator {
   Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu_;
 };
 
+// P T P with T the shift-invert operator and P = I - Q Q^T (Q orthonormal): T deflated of an
+// invariant subspace that was found. In the basis [Q, Q_perp], T is block upper triangular, so
+// the eigenvalues of Q_perp^T T Q_perp, which P T P has besides zeros, are T's others.
+class DeflatedOperator {
+ public:
+  using Scalar = double;
+  DeflatedOperator(const ShiftInvertOperator& op, const Eigen::MatrixXd& q) : op_(op), q_(q) {}
+  Eigen::Index rows() const { return op_.rows(); }
+  Eigen::Index cols() const { return op_.cols(); }
+  void perform_op(const double* x_in, double* y_out) const {
+    Eigen::Map<const Eigen::VectorXd> x(x_in, op_.cols());
+    Eigen::Map<Eigen::VectorXd> y(y_out, op_.rows());
+    Eigen::VectorXd px = x - q_ * (q_.transpose() * x);
+    Eigen::VectorXd t(op_.rows());
+    op_.perform_op(px.data(), t.data());
+    y = t - q_ * (q_.transpose() * t);
+  }
+
+ private:
+  const ShiftInvertOperator& op_;
+  const Eigen::MatrixXd& q_;
+};
+
+// An orthonormal basis of the real and imaginary parts of `v`'s columns (numerical rank).
+Eigen::MatrixXd real_basis(const Eigen::MatrixXcd& v) {
+  Eigen::MatrixXd parts(v.rows(), 2 * v.cols());
+  for (int i = 0; i < v.cols(); ++i) {
+    const double n = v.col(i).norm();
+    parts.col(2 * i) = v.col(i).real() / n;
+    parts.col(2 * i + 1) = v.col(i).imag() / n;
+  }
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(parts);
+  qr.setThreshold(1e-10);
+  const Eigen::MatrixXd full = qr.householderQ() * Eigen::MatrixXd::Identity(v.rows(), qr.rank());
+  return full;
+}
+
 // Residual of an eigenpair on the equilibrated pencil, |Dr (A - s E) z| / (|Dr A Dc|_F |Dc^-1 z|):
 // scale-free, so that the low modes are judged against terms of their own size, not against the
 // beam's K / m.
@@ -114,6 +152,28 @@ Mode make_mode(const Descriptor& d, Complex s, const Eigen::VectorXcd& z, const 
   mode.residual = scaled_residual(d, scaling, s, z, scaled_norm);
   mode.shape = z / z.norm();
   return mode;
+}
+
+// The pencil's eigenvector at s from a start vector rich in it: one step of inverse iteration,
+// z = (A - s' E)^-1 E u with s' = s (1 + 1e-9) (complex sparse LU, equilibrated).
+Eigen::VectorXcd inverse_iteration(const Descriptor& d, Complex s, const Eigen::VectorXcd& u) {
+  using ComplexSparse = Eigen::SparseMatrix<Complex>;
+  const Complex shifted = s * (1.0 + 1e-9) + Complex(1e-12, 0.0);
+  const Scaled scaling = equilibrate(SparseMatrix(d.a - s.real() * d.e));
+  ComplexSparse k = d.a.cast<Complex>() - shifted * d.e.cast<Complex>();
+  k = scaling.dr.cast<Complex>().asDiagonal() * k * scaling.dc.cast<Complex>().asDiagonal();
+  k.makeCompressed();
+  Eigen::SparseLU<ComplexSparse, Eigen::COLAMDOrdering<int>> lu;
+  lu.analyzePattern(k);
+  lu.factorize(k);
+  if (lu.info() != Eigen::Success) return u;
+  Eigen::VectorXcd z = u;
+  for (int step = 0; step < 2; ++step) {
+    const Eigen::VectorXcd rhs = scaling.dr.cast<Complex>().cwiseProduct(d.e.cast<Complex>() * z);
+    z = scaling.dc.cast<Complex>().cwiseProduct(lu.solve(rhs));
+    z /= z.norm();
+  }
+  return z;
 }
 
 }  // namespace
@@ -152,6 +212,49 @@ std::vector<Mode> sparse_modes(const Descriptor& d, SparseModalOptions o, Sparse
         if (std::abs(s) > band) continue;
         if (s.imag() < -o.zero_tolerance) continue;  // the conjugate is kept
         out.push_back(make_mode(d, s, vec.col(i), op.scaling(), scaled_norm, o.zero_tolerance));
+      }
+      // Repeated eigenvalues: a Krylov space from one starting vector holds one vector of each
+      // eigenspace, and the restarts find the others only through rounding, or not at all (a
+      // body on an isotropic mount: three equal translations, two found). So T is searched
+      // again deflated of everything found (DeflatedOperator): an eigenvalue of it in the band
+      // is one that was missed. Its vector comes from one step of inverse iteration on the
+      // pencil next to it, from the deflated operator's vector (which holds the new direction);
+      // repeated until no more is found (docs/modes.md, "Repeated eigenvalues").
+      Eigen::MatrixXcd found = vec;
+      for (int round = 0; round < 4 && size >= 4; ++round) {
+        const Eigen::MatrixXd q = real_basis(found);
+        if (q.cols() >= std::min(size, finite)) break;  // nothing left to miss
+        DeflatedOperator deflated(op, q);
+        const int nev2 = 2, ncv2 = std::min(size, 16);
+        Spectra::GenEigsSolver<DeflatedOperator> more(deflated, nev2, ncv2);
+        more.init();
+        // Only to tell whether a missed eigenvalue lies in the band: a loose tolerance (the
+        // inverse iteration refines the vector, make_mode checks its residual) and few
+        // restarts. A missed eigenvalue is in the band, far larger than what is left beyond it,
+        // and converges in a few restarts; when nothing is missing, the largest left are those
+        // past the band, often in the -1/beta cluster, where converging two would take long.
+        more.compute(Spectra::SortRule::LargestMagn, 20, 1e-6);
+        if (more.info() != Spectra::CompInfo::Successful) break;
+        const Eigen::VectorXcd nu2 = more.eigenvalues();
+        const Eigen::MatrixXcd vec2 = more.eigenvectors();
+        Eigen::MatrixXcd added(size, 0);
+        for (int i = 0; i < nu2.size(); ++i) {
+          if (std::abs(nu2[i]) == 0.0) continue;
+          const Complex s = o.shift + 1.0 / nu2[i];
+          if (std::abs(s) > band) continue;
+          // Oscillating modes only: copies of a repeated real eigenvalue (the overdamped roots
+          // near -1/beta of stiffness-proportional damping, a cluster of hundreds) carry no
+          // mode, and finding them two at a time would cost more than the rest.
+          if (std::abs(s.imag()) <= o.zero_tolerance) continue;
+          const Eigen::VectorXcd z = inverse_iteration(d, s, vec2.col(i));
+          added.conservativeResize(size, added.cols() + 1);
+          added.col(added.cols() - 1) = z;
+          if (s.imag() < -o.zero_tolerance) continue;
+          out.push_back(make_mode(d, s, z, op.scaling(), scaled_norm, o.zero_tolerance));
+        }
+        if (added.cols() == 0) break;
+        found.conservativeResize(size, found.cols() + added.cols());
+        found.rightCols(added.cols()) = added;
       }
       std::sort(out.begin(), out.end(), [](const Mode& a, const Mode& b) {
         return std::abs(a.eigenvalue) < std::abs(b.eigenvalue);

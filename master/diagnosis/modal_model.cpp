@@ -91,6 +91,13 @@ ModalModel modal_model(const coupling::Descriptor& d, double fcut_hz) {
       ++col;
     }
   }
+  // Bi-orthonormal: Y^T E Phi = I. For distinct eigenvalues the normalization above gives it
+  // (to rounding). The vectors of a repeated eigenvalue (equal modes of a symmetric structure,
+  // the three translations of a body on an isotropic mount) are any bases of its right and left
+  // eigenspaces, paired one by one above; M^-1 Y^T makes them dual to each other (without it
+  // the sum counts such a mode's response several times).
+  const Eigen::MatrixXcd dual = model.left * (e.cast<Complex>() * model.phi);
+  model.left = dual.partialPivLu().solve(model.left);
   model.c_phi = c.cast<Complex>() * model.phi;
   model.left_b = model.left * b.cast<Complex>();
   // R = C (s0 E - A)^-1 B - sum_k (C phi_k)(y_k^T B) / (s0 - s_k)

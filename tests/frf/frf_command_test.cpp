@@ -5,12 +5,17 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 
+#include "master/cli/commands.hpp"
+#include "master/coupling/modal.hpp"
+#include "master/coupling/statics.hpp"
 #include "master/io/uff58.hpp"
+#include "master/system/ssd_reader.hpp"
 
 namespace mowersim::cli {
 namespace {
@@ -108,6 +113,58 @@ TEST(FrfCommand, SingleDofReceptanceInTheUffFileIsTheClosedFormWithPeakOneOverTw
   EXPECT_NEAR(std::abs(peak), 1.0 / (2 * kZeta * kK), kTolerance / (2 * kZeta * kK));
   EXPECT_NEAR(std::arg(peak) * 180 / std::numbers::pi, -90.0, 1e-6);
   EXPECT_TRUE(fs::exists(dir / "out" / "frf.csv"));
+}
+
+TEST(FrfCommand, ModalSolverGivesTheSingleDofClosedForm) {
+  // The vertical mode is one mode of the pencil: its modal superposition is exact, and the
+  // residual of the others (decoupled from P1) is zero.
+  const fs::path dir = fs::temp_directory_path() / "mowersim_frf_command_modal_test";
+  fs::remove_all(dir);
+  const fs::path ssd = write_system(dir);
+  run({"frf", ssd.string(), "--input", "P1", "--outputs", "P1", "--fmin", "1", "--fmax", "50",
+       "--resolution", "0.05", "--quantity", "receptance", "--solver", "modal", "--out",
+       (dir / "out").string()});
+  const std::vector<io::Uff58Record> r = io::read_uff58(dir / "out" / "frf.uff");
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_EQ(r[0].x.size(), 981u);
+  for (std::size_t i = 0; i < r[0].x.size(); ++i) {
+    const double w = 2 * std::numbers::pi * r[0].x[i];
+    const Complex h = 1.0 / Complex(kK - kMass * w * w, kC * w);
+    EXPECT_NEAR(std::abs(r[0].y[i] - h), 0.0, 1e-8 * std::abs(h)) << r[0].x[i] << " Hz";
+  }
+  EXPECT_NEAR(std::abs(r[0].y[180]), 1.0 / (2 * kZeta * kK), 1e-8 / (2 * kZeta * kK));
+}
+
+TEST(SparseModes, FindEveryCopyOfARepeatedEigenvalue) {
+  // The body on its isotropic mount: three equal translations at 10 Hz and three equal
+  // rotations (docs/modes.md, "Repeated eigenvalues"); the dense solver of the same pencil is
+  // the reference.
+  const fs::path dir = fs::temp_directory_path() / "mowersim_repeated_modes_test";
+  fs::remove_all(dir);
+  const system::SystemSpec spec = system::read_ssd(write_system(dir));
+  const auto a = load_assembly(spec);
+  const auto eq = coupling::solve_static_equilibrium(*a, a->start_states());
+  const coupling::Descriptor d = coupling::linearize(*a, 0.0, eq.x, eq.lambda);
+  coupling::SparseModalOptions o;
+  o.fmax_hz = 400.0;
+  const auto sparse = coupling::sparse_modes(d, o);
+  const auto dense = coupling::dense_modes(d, o);
+  ASSERT_EQ(dense.size(), 6u);
+  ASSERT_EQ(sparse.size(), dense.size());
+  int at_10_hz = 0;
+  for (std::size_t i = 0; i < sparse.size(); ++i) {
+    EXPECT_NEAR(sparse[i].natural_frequency_hz, dense[i].natural_frequency_hz,
+                1e-9 * dense[i].natural_frequency_hz);
+    EXPECT_LT(sparse[i].residual, 1e-10);
+    if (std::abs(sparse[i].natural_frequency_hz - 10.0) < 1e-9) ++at_10_hz;
+  }
+  EXPECT_EQ(at_10_hz, 3);
+  // Three independent shapes at 10 Hz, not one found three times.
+  Eigen::MatrixXcd shapes(d.a.rows(), 3);
+  int k = 0;
+  for (const auto& m : sparse)
+    if (std::abs(m.natural_frequency_hz - 10.0) < 1e-9) shapes.col(k++) = m.shape;
+  EXPECT_EQ(Eigen::FullPivLU<Eigen::MatrixXcd>(shapes).rank(), 3);
 }
 
 TEST(FrfCommand, UnknownProbeIsNamedAndNothingIsWritten) {
