@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -104,16 +105,26 @@ void check_shared_object(const std::filesystem::path& so, const std::string& wha
 
 }  // namespace
 
+namespace {
+
+// "canonical path|size|write time" of a file, or empty if it cannot be read.
+std::string file_version(const std::filesystem::path& file) {
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+  const auto size = ec ? 0 : std::filesystem::file_size(canonical, ec);
+  const auto time = ec ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(canonical, ec);
+  if (ec) return "";
+  return canonical.string() + "|" + std::to_string(size) + "|" +
+         std::to_string(time.time_since_epoch().count());
+}
+
+}  // namespace
+
 std::shared_ptr<const Fmu> shared_fmu(const std::filesystem::path& archive) {
   static std::mutex mutex;
   static std::map<std::string, std::weak_ptr<const Fmu>> loaded;
-  std::error_code ec;
-  const std::filesystem::path canonical = std::filesystem::weakly_canonical(archive, ec);
-  const auto size = ec ? 0 : std::filesystem::file_size(canonical, ec);
-  const auto time = ec ? std::filesystem::file_time_type{} : std::filesystem::last_write_time(canonical, ec);
-  if (ec) return std::make_shared<const Fmu>(archive);  // its constructor says what is wrong
-  const std::string key = canonical.string() + "|" + std::to_string(size) + "|" +
-                          std::to_string(time.time_since_epoch().count());
+  const std::string key = file_version(archive);
+  if (key.empty()) return std::make_shared<const Fmu>(archive);  // its constructor says what is wrong
   std::lock_guard<std::mutex> lock(mutex);
   if (auto it = loaded.find(key); it != loaded.end()) {
     if (auto fmu = it->second.lock()) return fmu;
@@ -122,6 +133,26 @@ std::shared_ptr<const Fmu> shared_fmu(const std::filesystem::path& archive) {
   if (!fmu->description().only_once_per_process) loaded[key] = fmu;
   for (auto it = loaded.begin(); it != loaded.end();) it = it->second.expired() ? loaded.erase(it) : std::next(it);
   return fmu;
+}
+
+std::shared_ptr<const ModelDescription> archive_model_description(const std::filesystem::path& archive) {
+  constexpr std::size_t kKept = 32;
+  static std::mutex mutex;
+  static std::deque<std::pair<std::string, std::shared_ptr<const ModelDescription>>> kept;
+  const std::string key = file_version(archive);
+  if (!key.empty()) {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& [k, md] : kept)
+      if (k == key) return md;
+  }
+  auto md = std::make_shared<const ModelDescription>(parse_model_description(
+      read_archive_entry(archive, "modelDescription.xml"), archive.string() + ": modelDescription.xml"));
+  if (!key.empty()) {
+    std::lock_guard<std::mutex> lock(mutex);
+    kept.emplace_back(key, md);
+    if (kept.size() > kKept) kept.pop_front();
+  }
+  return md;
 }
 
 Fmu::Fmu(const std::filesystem::path& archive) : archive_(archive), dir_("mowersim-fmu") {

@@ -108,6 +108,13 @@ class Fmu {
 // each caller. A file changed since (size or time) is loaded anew. Throws as Fmu's constructor.
 std::shared_ptr<const Fmu> shared_fmu(const std::filesystem::path& archive);
 
+// The model description of an archive, from its modelDescription.xml read into memory (the
+// archive's entries checked as for extraction, nothing unpacked, the library not loaded), parsed
+// once per version of the file in the process: a file changed since (size or time) is read
+// anew. The last 32 files read are kept. Throws ImportError naming the archive (and the line
+// of modelDescription.xml) as parse_model_description does.
+std::shared_ptr<const ModelDescription> archive_model_description(const std::filesystem::path& archive);
+
 struct LogMessage {
   fmi2Status status;
   std::string category;

@@ -16,7 +16,7 @@
 #include <sstream>
 #include <string_view>
 
-#include "master/import/archive.hpp"
+#include "master/import/fmu.hpp"
 #include "master/import/model_description.hpp"
 
 namespace mowersim::system {
@@ -347,15 +347,15 @@ class Reader {
       for (const RawParameter& p : read_bindings(bindings)) apply(added, p.name, p);
   }
 
-  // The model description of an FMU, read once per file (several tires share one FMU). Only
+  // The model description of an FMU, read once per file (several tires share one FMU; a
+  // system read again finds it parsed: import::archive_model_description). Only
   // modelDescription.xml is needed: it is read from the checked archive into memory, nothing
   // is unpacked and the library not loaded.
   std::shared_ptr<const import::ModelDescription> description_of(const fs::path& fmu,
                                                                  pugi::xml_node node) {
     if (auto it = descriptions_.find(fmu); it != descriptions_.end()) return it->second;
     try {
-      auto md = std::make_shared<const import::ModelDescription>(import::parse_model_description(
-          import::read_archive_entry(fmu, "modelDescription.xml"), fmu.string() + ": modelDescription.xml"));
+      auto md = import::archive_model_description(fmu);
       descriptions_[fmu] = md;
       return md;
     } catch (const SystemError&) {

@@ -159,5 +159,33 @@ TEST_F(ImporterErrors, GuidMismatchIsNamed) {
   }
 }
 
+// The SSD reader's model descriptions: parsed once per version of a file, read anew when the
+// file changes, and a broken one refused with the archive's name every time (not cached).
+TEST_F(ImporterErrors, ArchiveModelDescriptionIsParsedOncePerVersionOfTheFile) {
+  const fs::path f = dir_.path() / "description.fmu";
+  write_zip(f, {{"modelDescription.xml", description_}});
+  const auto first = import::archive_model_description(f);
+  EXPECT_EQ(import::archive_model_description(f), first) << "the same file parsed twice";
+  EXPECT_EQ(first->model_name, "Tire");
+  // Another content (a different size): read anew.
+  std::string renamed = description_;
+  const auto at = renamed.find("modelName=\"Tire\"");
+  ASSERT_NE(at, std::string::npos);
+  renamed.replace(at, std::string("modelName=\"Tire\"").size(), "modelName=\"TireChanged\"");
+  write_zip(f, {{"modelDescription.xml", renamed}});
+  const auto second = import::archive_model_description(f);
+  EXPECT_NE(second, first);
+  EXPECT_EQ(second->model_name, "TireChanged");
+  write_zip(f, {{"modelDescription.xml", "<fmiModelDescription"}});
+  for (int i = 0; i < 2; ++i) {
+    try {
+      (void)import::archive_model_description(f);
+      ADD_FAILURE() << "a broken model description was accepted";
+    } catch (const import::ImportError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(f.string() + ": modelDescription.xml"));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mowersim::testing
