@@ -13,16 +13,31 @@ option(MOWERSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(MOWERSIM_TESTS "Build the tests" ON)
 option(MOWERSIM_BENCH "Build the benchmarks (bench/)" ON)
 option(MOWERSIM_COMPONENT_TESTS "Build the beam and plate component tests (tests/beam, tests/plate)" ON)
+# Fuzz targets (fuzz/, docs/hardening.md): clang's libFuzzer. Alone (scripts/fuzz, build-fuzz/),
+# everything is compiled with ASan + UBSan and coverage; with MOWERSIM_SANITIZE (the sanitizer
+# stage of scripts/test, build-asan/), the fuzz targets are built beside the tests from the same
+# instrumented libraries, with coverage added to what the sanitizer stage instruments.
+option(MOWERSIM_FUZZ "Build the libFuzzer targets of the readers (clang only)" OFF)
+if(MOWERSIM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "MOWERSIM_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang)")
+endif()
 if(MOWERSIM_SANITIZE)
   # vptr, alignment and null checks left out: they doubled the compile time of the Eigen-heavy
   # files (docs/decisions.md, 18); ASan reports a null dereference as a SEGV anyway.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr,alignment,null
                       -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  if(MOWERSIM_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
   # Eigen picks its allocator by __SANITIZE_ADDRESS__ (Memory.h): instrumented files would use
   # its hand-made aligned malloc, the numeric kernels below (not instrumented) plain malloc, and
   # a vector allocated in one and freed in the other is a heap error. One allocator for all.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=0)
+elseif(MOWERSIM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 # mowersim_numeric_kernel(<source>...): in the sanitizer build, these sources are compiled
 # without instrumentation (still at -O1 and without NDEBUG, so Eigen's index assertions stay).
@@ -36,17 +51,6 @@ function(mowersim_numeric_kernel)
                                 PROPERTIES COMPILE_OPTIONS -fno-sanitize=all)
   endif()
 endfunction()
-# Fuzz targets (fuzz/, docs/hardening.md): clang's libFuzzer with ASan and UBSan, in a build
-# folder of its own (scripts/fuzz uses build-fuzz/).
-option(MOWERSIM_FUZZ "Build the libFuzzer targets of the readers (clang only)" OFF)
-if(MOWERSIM_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "MOWERSIM_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang)")
-  endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
-endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

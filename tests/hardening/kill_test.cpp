@@ -72,7 +72,10 @@ Complete complete_run(const std::vector<std::string>& args, const fs::path& out)
 
 void kill_at_random_moments(const std::vector<std::string>& args) {
   import::TempDir dir("hardening-kill");
-  const Complete ref = complete_run(args, dir.path() / "complete");
+  // Both runs write to a folder named run/, since the report page names its folder (its label,
+  // and its path, which is set to the complete run's before comparing).
+  const fs::path complete = dir.path() / "complete" / "run";
+  const Complete ref = complete_run(args, complete);
   ASSERT_GE(ref.files.size(), 1u);
   // Eight kills inside runs, at seeded random moments in the second half of a run (the first
   // loads the FMUs and computes, writing nothing). A run's duration varies with the machine's
@@ -85,7 +88,7 @@ void kill_at_random_moments(const std::vector<std::string>& args) {
   std::mt19937 random(20261216);
   std::uniform_real_distribution<double> fraction(0.5, 1.0);
   double duration = ref.seconds;
-  const fs::path out = dir.path() / "killed";
+  const fs::path out = dir.path() / "killed" / "run";
   int killed = 0, results_seen = 0;
   for (int k = 0; k < kMaxRuns && killed < kKills; ++k) {
     const double at = fraction(random) * duration;
@@ -107,8 +110,14 @@ void kill_at_random_moments(const std::vector<std::string>& args) {
       ++results_seen;
       const auto it = ref.files.find(name);
       ASSERT_NE(it, ref.files.end()) << "a file the complete run does not write";
-      EXPECT_EQ(bytes.size(), it->second.size()) << "truncated or grown";
-      EXPECT_TRUE(bytes == it->second) << "differs from the complete run's";
+      std::string seen = bytes;
+      if (name.stem() == "report") {
+        const std::string from = out.string(), to = complete.string();
+        for (auto at = seen.find(from); at != std::string::npos; at = seen.find(from, at + to.size()))
+          seen.replace(at, from.size(), to);
+      }
+      EXPECT_EQ(seen.size(), it->second.size()) << "truncated or grown";
+      EXPECT_TRUE(seen == it->second) << "differs from the complete run's";
     }
   }
   // Kills must land inside runs, or the test tested nothing.
