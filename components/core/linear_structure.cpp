@@ -1,6 +1,7 @@
 #include "components/core/linear_structure.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <Eigen/Eigenvalues>
 #include <limits>
 #include <numbers>
@@ -76,6 +77,24 @@ RowMajorMatrix in_pattern(const Eigen::MatrixXd& values, Keep keep) {
   return m;
 }
 
+// The sparse matrix `values` on a pattern given per node: row i holds the columns
+// `columns[i / kNodeDofs]` (sorted or not), explicit zeros where `values` has none; entries of
+// `values` outside the pattern are dropped.
+RowMajorMatrix in_node_pattern(const SparseMatrix& values, const std::vector<std::vector<int>>& columns) {
+  const RowMajorMatrix v = values;
+  std::vector<double> row(v.cols(), 0.0);
+  std::vector<Eigen::Triplet<double>> t;
+  for (int r = 0; r < v.rows(); ++r) {
+    for (RowMajorMatrix::InnerIterator it(v, r); it; ++it) row[it.col()] = it.value();
+    for (int c : columns[r / kNodeDofs]) t.emplace_back(r, c, row[c]);
+    for (RowMajorMatrix::InnerIterator it(v, r); it; ++it) row[it.col()] = 0.0;
+  }
+  RowMajorMatrix m(v.rows(), v.cols());
+  m.setFromTriplets(t.begin(), t.end());
+  m.makeCompressed();
+  return m;
+}
+
 }  // namespace
 
 void LinearStructureModel::assemble(StructuralModel structure, std::vector<SparseMatrix> port_maps,
@@ -104,36 +123,33 @@ void LinearStructureModel::assemble(StructuralModel structure, std::vector<Spars
       }
     }
   }
-  const Eigen::MatrixXd m = Eigen::MatrixXd(structure.mass);
-  Eigen::LLT<Eigen::MatrixXd> llt(m);
-  if (llt.info() != Eigen::Success) {
-    throw InvalidParameter("mass matrix is not positive definite (check masses and inertias)");
-  }
-  const Eigen::MatrixXd minv = llt.solve(Eigen::MatrixXd::Identity(n, n));
-  const Eigen::MatrixXd k = Eigen::MatrixXd(structure.stiffness);
-  const Eigen::MatrixXd minv_k = minv * k;
-  if (damping_cutoff_hz_ > 0.0) {
-    if (!may_damp_) throw std::logic_error("damping_cutoff needs a structure declared may_damp");
-    const double w_c = 2.0 * std::numbers::pi * damping_cutoff_hz_;
-    const Eigen::MatrixXd c_num = (2.0 / (w_c * w_c * w_c)) * (k * minv_k);
-    const SparseMatrix c_sparse = c_num.sparseView();
-    structure.damping =
-        structure.damping.rows() == n ? SparseMatrix(structure.damping + c_sparse) : c_sparse;
-  }
-  const bool damped = structure.damping.rows() == n;
   const int nu = static_cast<int>(ports_->size()) * kPortInputs;
-  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, nu);
-  for (std::size_t p = 0; p < ports_->size(); ++p) {
-    b.middleCols((*ports_)[p].input_offset, kPortInputs) =
-        minv * Eigen::MatrixXd(port_maps[p].transpose());
-  }
-
-  // Declared patterns. Dense M^-1: every block full (as far as K, C, T are non-zero at all).
-  // Node-block M^-1: row i couples to the DOF of every node that node(i) couples to in K
-  // (for -M^-1 K), in K M^-1 K (for -M^-1 C: Rayleigh and numerical damping alike, whatever
-  // their current values), and to the inputs of the ports acting on node(i)'s DOF.
   const bool stiff = structure.stiffness.nonZeros() > 0;
+  const double w_c = 2.0 * std::numbers::pi * damping_cutoff_hz_;
+  if (damping_cutoff_hz_ > 0.0 && !may_damp_)
+    throw std::logic_error("damping_cutoff needs a structure declared may_damp");
   if (!node_blocks) {
+    // Dense M^-1: every block full (as far as K, C, T are non-zero at all).
+    const Eigen::MatrixXd m = Eigen::MatrixXd(structure.mass);
+    Eigen::LLT<Eigen::MatrixXd> llt(m);
+    if (llt.info() != Eigen::Success) {
+      throw InvalidParameter("mass matrix is not positive definite (check masses and inertias)");
+    }
+    const Eigen::MatrixXd minv = llt.solve(Eigen::MatrixXd::Identity(n, n));
+    const Eigen::MatrixXd k = Eigen::MatrixXd(structure.stiffness);
+    const Eigen::MatrixXd minv_k = minv * k;
+    if (damping_cutoff_hz_ > 0.0) {
+      const Eigen::MatrixXd c_num = (2.0 / (w_c * w_c * w_c)) * (k * minv_k);
+      const SparseMatrix c_sparse = c_num.sparseView();
+      structure.damping =
+          structure.damping.rows() == n ? SparseMatrix(structure.damping + c_sparse) : c_sparse;
+    }
+    const bool damped = structure.damping.rows() == n;
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, nu);
+    for (std::size_t p = 0; p < ports_->size(); ++p) {
+      b.middleCols((*ports_)[p].input_offset, kPortInputs) =
+          minv * Eigen::MatrixXd(port_maps[p].transpose());
+    }
     a_q_ = in_pattern(-minv_k, [&](int, int) { return stiff; });
     if (may_damp_) {
       a_v_ = in_pattern(damped ? Eigen::MatrixXd(-minv * Eigen::MatrixXd(structure.damping))
@@ -142,43 +158,88 @@ void LinearStructureModel::assemble(StructuralModel structure, std::vector<Spars
     }
     b_ = in_pattern(b, [](int, int) { return true; });
   } else {
+    // Node-block M^-1, inverted block by block, and every product sparse: the cost grows with
+    // the number of nodes, not its cube (a 480-element beam took 40 s to set up densely).
+    std::vector<Eigen::Triplet<double>> tm;
+    for (int i = 0; i < num_nodes; ++i) {
+      const Eigen::Matrix<double, kNodeDofs, kNodeDofs> block =
+          Eigen::MatrixXd(structure.mass.block(kNodeDofs * i, kNodeDofs * i, kNodeDofs, kNodeDofs));
+      Eigen::LLT<Eigen::Matrix<double, kNodeDofs, kNodeDofs>> llt(block);
+      if (llt.info() != Eigen::Success) {
+        throw InvalidParameter("mass matrix is not positive definite (check masses and inertias)");
+      }
+      const Eigen::Matrix<double, kNodeDofs, kNodeDofs> inv =
+          llt.solve(Eigen::Matrix<double, kNodeDofs, kNodeDofs>::Identity());
+      for (int r = 0; r < kNodeDofs; ++r)
+        for (int c = 0; c < kNodeDofs; ++c)
+          if (inv(r, c) != 0.0) tm.emplace_back(kNodeDofs * i + r, kNodeDofs * i + c, inv(r, c));
+    }
+    SparseMatrix minv(n, n);
+    minv.setFromTriplets(tm.begin(), tm.end());
+    const SparseMatrix minv_k = minv * structure.stiffness;
+    if (damping_cutoff_hz_ > 0.0) {
+      const SparseMatrix c_num = (2.0 / (w_c * w_c * w_c)) * SparseMatrix(structure.stiffness * minv_k);
+      structure.damping =
+          structure.damping.rows() == n ? SparseMatrix(structure.damping + c_num) : c_num;
+    }
+    const bool damped = structure.damping.rows() == n;
+    SparseMatrix b(n, nu);
+    {
+      std::vector<Eigen::Triplet<double>> tb;
+      for (std::size_t p = 0; p < ports_->size(); ++p) {
+        const SparseMatrix mt = minv * SparseMatrix(port_maps[p].transpose());
+        for (int c = 0; c < mt.outerSize(); ++c)
+          for (SparseMatrix::InnerIterator it(mt, c); it; ++it)
+            tb.emplace_back(it.row(), (*ports_)[p].input_offset + c, it.value());
+      }
+      b.setFromTriplets(tb.begin(), tb.end());
+    }
+    // Declared patterns: row i couples to the DOF of every node that node(i) couples to in K
+    // (for -M^-1 K), in K M^-1 K (for -M^-1 C: Rayleigh and numerical damping alike, whatever
+    // their current values), and to the inputs of the ports acting on node(i)'s DOF.
     const auto k_graph = node_graph(structure.stiffness, num_nodes);
-    auto damp_graph = k_graph;  // K M^-1 K: nodes two K-steps apart, and those of C itself
+    std::vector<std::vector<int>> k_cols(num_nodes), damp_cols(num_nodes), port_cols(num_nodes);
     std::vector<std::vector<int>> neighbours(num_nodes);
-    for (int i = 0; i < num_nodes; ++i) {
-      for (int j = 0; j < num_nodes; ++j) {
+    for (int i = 0; i < num_nodes; ++i)
+      for (int j = 0; j < num_nodes; ++j)
         if (k_graph[i][j]) neighbours[i].push_back(j);
-      }
-    }
+    auto node_dofs = [](const std::vector<int>& nodes) {
+      std::vector<int> cols;
+      for (int j : nodes)
+        for (int d = 0; d < kNodeDofs; ++d) cols.push_back(kNodeDofs * j + d);
+      return cols;
+    };
+    const auto c_graph = damped ? node_graph(structure.damping, num_nodes)
+                                : std::vector<std::vector<bool>>(num_nodes, std::vector<bool>(num_nodes, false));
     for (int i = 0; i < num_nodes; ++i) {
-      damp_graph[i][i] = true;
-      for (int l : neighbours[i]) {
-        for (int j : neighbours[l]) damp_graph[i][j] = true;
-      }
-    }
-    if (damped) {
-      const auto c_graph = node_graph(structure.damping, num_nodes);
-      for (int i = 0; i < num_nodes; ++i) {
-        for (int j = 0; j < num_nodes; ++j) damp_graph[i][j] = damp_graph[i][j] || c_graph[i][j];
-      }
-    }
-    a_q_ = in_pattern(-minv_k, [&](int i, int j) { return k_graph[i / kNodeDofs][j / kNodeDofs]; });
-    if (may_damp_) {
-      a_v_ = in_pattern(damped ? Eigen::MatrixXd(-minv * Eigen::MatrixXd(structure.damping))
-                               : Eigen::MatrixXd::Zero(n, n),
-                        [&](int i, int j) { return damp_graph[i / kNodeDofs][j / kNodeDofs]; });
+      k_cols[i] = node_dofs(neighbours[i]);
+      std::vector<bool> reach(num_nodes, false);  // K M^-1 K: two K-steps; C's own pattern
+      reach[i] = true;
+      for (int l : neighbours[i])
+        for (int j : neighbours[l]) reach[j] = true;
+      for (int j = 0; j < num_nodes; ++j) reach[j] = reach[j] || c_graph[i][j];
+      std::vector<int> nodes;
+      for (int j = 0; j < num_nodes; ++j)
+        if (reach[j]) nodes.push_back(j);
+      damp_cols[i] = node_dofs(nodes);
     }
     // Port inputs acting on each node: from the pattern of T_k^T.
-    std::vector<std::vector<bool>> port_node(num_nodes, std::vector<bool>(nu, false));
     for (std::size_t p = 0; p < ports_->size(); ++p) {
       const SparseMatrix tt = port_maps[p].transpose();
       for (int c = 0; c < tt.outerSize(); ++c) {
         for (SparseMatrix::InnerIterator it(tt, c); it; ++it) {
-          port_node[it.row() / kNodeDofs][(*ports_)[p].input_offset + c] = true;
+          auto& cols = port_cols[it.row() / kNodeDofs];
+          const int col = (*ports_)[p].input_offset + c;
+          if (std::find(cols.begin(), cols.end(), col) == cols.end()) cols.push_back(col);
         }
       }
     }
-    b_ = in_pattern(b, [&](int i, int j) { return port_node[i / kNodeDofs][j]; });
+    a_q_ = in_node_pattern(SparseMatrix(-minv_k), k_cols);
+    if (may_damp_) {
+      a_v_ = in_node_pattern(damped ? SparseMatrix(-(minv * structure.damping)) : SparseMatrix(n, n),
+                             damp_cols);
+    }
+    b_ = in_node_pattern(b, port_cols);
   }
   dense_ = !node_blocks;
   a_q_dense_ = dense_ ? Eigen::MatrixXd(a_q_) : Eigen::MatrixXd();
