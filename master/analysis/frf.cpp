@@ -36,16 +36,7 @@ std::vector<double> frequency_lines(double f_min_hz, double f_max_hz, int count)
 namespace {
 
 void scale(Eigen::MatrixXcd& h, FrfQuantity quantity, double w) {
-  switch (quantity) {
-    case FrfQuantity::receptance:
-      break;
-    case FrfQuantity::mobility:
-      h *= Complex(0.0, w);
-      break;
-    case FrfQuantity::accelerance:
-      h *= -w * w;
-      break;
-  }
+  h *= from_receptance(quantity, w);
 }
 
 [[noreturn]] void singular_at(double f, const std::string& why) {

@@ -36,4 +36,15 @@ std::string frf_unit(FrfQuantity q) {
   return "";
 }
 
+std::complex<double> from_receptance(FrfQuantity q, double omega) {
+  switch (q) {
+    case FrfQuantity::mobility:
+      return {0.0, omega};
+    case FrfQuantity::accelerance:
+      return {-omega * omega, 0.0};
+    default:
+      return {1.0, 0.0};
+  }
+}
+
 }  // namespace mowersim::analysis

@@ -91,49 +91,6 @@ std::string general(double v) {
   return buf;
 }
 
-// The model's FRFs at a measured set's lines and outputs, in its quantity, as frf.csv of
-// `mowersim frf` (<probe>_re, <probe>_im): what the page overlays on the measurement. `causes`
-// empty: the baseline.
-void write_model_frf(const diagnosis::ModalModel& model, const diagnosis::Diagnosis& dg,
-                     const coupling::Descriptor& d, const diagnosis::MeasuredFrf& set, int level,
-                     const std::vector<int>& causes,
-                     const std::vector<std::vector<double>>& parameters, const fs::path& file) {
-  std::vector<int> rows;
-  std::vector<std::string> names;
-  for (const auto& out : set.outputs) {
-    for (std::size_t r = 0; r < d.output_names.size(); ++r) {
-      if (d.output_names[r].substr(0, d.output_names[r].find('.')) == out) {
-        rows.push_back(static_cast<int>(r));
-        names.push_back(out);
-      }
-    }
-  }
-  int input = -1;
-  for (std::size_t i = 0; i < d.input_names.size(); ++i)
-    if (d.input_names[i] == set.input + ".force") input = static_cast<int>(i);
-  if (input < 0 || rows.empty()) return;
-  const Eigen::MatrixXcd h = diagnosis::model_receptance(model, dg.library, causes, parameters,
-                                                         level, rows, input, set.frequency_hz);
-  std::ostringstream csv;
-  csv.precision(10);
-  csv << "frequency_hz";
-  for (const auto& n : names) csv << "," << n << "_re," << n << "_im";
-  csv << "\n";
-  for (std::size_t i = 0; i < set.frequency_hz.size(); ++i) {
-    const double w = 2 * std::numbers::pi * set.frequency_hz[i];
-    const std::complex<double> to_quantity =
-        set.quantity == analysis::FrfQuantity::mobility      ? std::complex<double>(0.0, w)
-        : set.quantity == analysis::FrfQuantity::accelerance ? std::complex<double>(-w * w, 0.0)
-                                                             : std::complex<double>(1.0, 0.0);
-    csv << set.frequency_hz[i];
-    for (int o = 0; o < h.rows(); ++o) {
-      const std::complex<double> v = h(o, static_cast<int>(i)) * to_quantity;
-      csv << "," << v.real() << "," << v.imag();
-    }
-    csv << "\n";
-  }
-  io::write_file_atomically(file, csv.str());
-}
 // Rows of the model's outputs for a set's outputs (probe names; -1 where the model has none).
 std::vector<int> output_rows(const coupling::Descriptor& d, const std::vector<std::string>& outputs) {
   std::vector<int> rows;
@@ -146,6 +103,50 @@ std::vector<int> output_rows(const coupling::Descriptor& d, const std::vector<st
   return rows;
 }
 
+// The model's input column of a probe's force (-1 if the model has none).
+int input_column(const coupling::Descriptor& d, const std::string& probe) {
+  for (std::size_t i = 0; i < d.input_names.size(); ++i)
+    if (d.input_names[i] == probe + ".force") return static_cast<int>(i);
+  return -1;
+}
+
+// The model's FRFs at a measured set's lines and outputs, in its quantity, as frf.csv of
+// `mowersim frf` (<probe>_re, <probe>_im): what the page overlays on the measurement. `causes`
+// empty: the baseline.
+void write_model_frf(const diagnosis::ModalModel& model, const diagnosis::Diagnosis& dg,
+                     const coupling::Descriptor& d, const diagnosis::MeasuredFrf& set, int level,
+                     const std::vector<int>& causes,
+                     const std::vector<std::vector<double>>& parameters, const fs::path& file) {
+  std::vector<int> rows;
+  std::vector<std::string> names;
+  const std::vector<int> all_rows = output_rows(d, set.outputs);
+  for (std::size_t k = 0; k < all_rows.size(); ++k) {
+    if (all_rows[k] < 0) continue;
+    rows.push_back(all_rows[k]);
+    names.push_back(set.outputs[k]);
+  }
+  const int input = input_column(d, set.input);
+  if (input < 0 || rows.empty()) return;
+  const Eigen::MatrixXcd h = diagnosis::model_receptance(model, dg.library, causes, parameters,
+                                                         level, rows, input, set.frequency_hz);
+  std::ostringstream csv;
+  csv.precision(10);
+  csv << "frequency_hz";
+  for (const auto& n : names) csv << "," << n << "_re," << n << "_im";
+  csv << "\n";
+  for (std::size_t i = 0; i < set.frequency_hz.size(); ++i) {
+    const std::complex<double> to_quantity =
+        analysis::from_receptance(set.quantity, 2 * std::numbers::pi * set.frequency_hz[i]);
+    csv << set.frequency_hz[i];
+    for (int o = 0; o < h.rows(); ++o) {
+      const std::complex<double> v = h(o, static_cast<int>(i)) * to_quantity;
+      csv << "," << v.real() << "," << v.imag();
+    }
+    csv << "\n";
+  }
+  io::write_file_atomically(file, csv.str());
+}
+
 // The correlation of the model with the first measured set (docs/diagnosis.md, "Correlation"):
 // the set's modes identified by LSCF with their stabilisation diagram (docs/modal_id.md), each
 // paired with the model mode of the largest MAC at the measured outputs, before and after the
@@ -156,9 +157,7 @@ void add_correlation(nlohmann::json& j, const diagnosis::ModalModel& model,
                      const diagnosis::Diagnosis& dg, const coupling::Descriptor& d,
                      const diagnosis::MeasuredFrf& set, double fmin_hz, double fmax_hz) {
   const std::vector<int> all_rows = output_rows(d, set.outputs);
-  int input = -1;
-  for (std::size_t i = 0; i < d.input_names.size(); ++i)
-    if (d.input_names[i] == set.input + ".force") input = static_cast<int>(i);
+  const int input = input_column(d, set.input);
   std::vector<int> used;  // set rows the model has
   for (std::size_t k = 0; k < all_rows.size(); ++k)
     if (all_rows[k] >= 0) used.push_back(static_cast<int>(k));

@@ -229,22 +229,12 @@ std::vector<std::vector<Complex>> modal_frf(const coupling::Descriptor& d,
   const double fcut = std::max(8.0 * fmax_hz, 400.0);
   const diagnosis::ModalModel model = diagnosis::modal_model(d, fcut);
   const auto t1 = std::chrono::steady_clock::now();
-  auto in_quantity = [&](Complex receptance, double f) {
-    const double w = 2 * std::numbers::pi * f;
-    switch (quantity) {
-      case analysis::FrfQuantity::mobility:
-        return receptance * Complex(0.0, w);
-      case analysis::FrfQuantity::accelerance:
-        return receptance * (-w * w);
-      default:
-        return receptance;
-    }
-  };
   const Eigen::MatrixXcd h = diagnosis::model_receptance(model, {}, {}, {}, 0, outputs, 0, lines);
   std::vector<std::vector<Complex>> curves(outputs.size(), std::vector<Complex>(lines.size()));
   for (std::size_t k = 0; k < outputs.size(); ++k)
     for (std::size_t i = 0; i < lines.size(); ++i)
-      curves[k][i] = in_quantity(h(static_cast<int>(k), static_cast<int>(i)), lines[i]);
+      curves[k][i] = h(static_cast<int>(k), static_cast<int>(i)) *
+                     analysis::from_receptance(quantity, 2 * std::numbers::pi * lines[i]);
   const auto t2 = std::chrono::steady_clock::now();
   std::vector<double> check;
   for (int k = 0; k < 5; ++k) {
