@@ -53,11 +53,12 @@ target_link_libraries(mowersim_frf_cli PUBLIC mowersim_frf mowersim_diagnosis mo
 
 # The diagnosis from measured data (docs/diagnosis.md): modal model, cause library, fits.
 add_library(mowersim_diagnosis STATIC diagnosis/modal_model.cpp diagnosis/causes.cpp
-  diagnosis/measured.cpp diagnosis/diagnose.cpp)
+  diagnosis/measured.cpp diagnosis/least_squares.cpp diagnosis/diagnose.cpp
+  diagnosis/frequency_fit.cpp)
 target_link_libraries(mowersim_diagnosis PUBLIC mowersim_frf mowersim_system pugixml::pugixml)
 
 # `diagnose` and `synthesize` (master/cli/diagnose_command.hpp).
-add_library(mowersim_diagnose_cli STATIC cli/diagnose_command.cpp)
+add_library(mowersim_diagnose_cli STATIC cli/diagnose_command.cpp cli/diagnose_table.cpp)
 target_link_libraries(mowersim_diagnose_cli PUBLIC mowersim_diagnosis mowersim_cli CLI11::CLI11)
 
 # Numeric kernels, compiled without instrumentation in the sanitizer build (the readers and

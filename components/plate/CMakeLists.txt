@@ -67,5 +67,5 @@ foreach(variant ${MOWERSIM_PLATE_VARIANTS})
 endforeach()
 
 # Timing of the reduction (plain std::chrono; results in docs/plate.md).
-add_executable(plate_bench ${CMAKE_CURRENT_SOURCE_DIR}/../../bench/plate_bench.cpp)
+add_executable(plate_bench EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/../../bench/plate_bench.cpp)
 target_link_libraries(plate_bench PRIVATE mowersim_plate)

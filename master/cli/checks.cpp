@@ -100,13 +100,23 @@ void check_system(const system::SystemSpec& spec) {
     std::pair<std::string, std::string> key{port(j.a), port(j.b)};
     if (key.second < key.first) std::swap(key.first, key.second);
     const auto [it, added] = pairs.emplace(key, &j);
+    // A bushing beside a spherical or revolute joint acts on the rotations the joint leaves free
+    // (a pivot with a torsional stiffness, what diagnose's joint_rotational_stiffness adds).
+    const auto free_rotations = [](const system::JointSpec& s) {
+      return s.type == system::JointType::spherical || s.type == system::JointType::revolute;
+    };
+    const bool parallel_spring =
+        !added && ((j.type == system::JointType::bushing && free_rotations(*it->second)) ||
+                   (it->second->type == system::JointType::bushing && free_rotations(j)));
+    if (parallel_spring) continue;
     if (!added) {
       throw std::runtime_error(file + ":" + std::to_string(j.line) + ": joint '" + j.name +
                                "' joins " + key.first + " and " + key.second +
                                ", as joint '" + it->second->name + "' (line " +
                                std::to_string(it->second->line) +
                                ") does; give one joint between two ports (one bushing holds "
-                               "the sum of two stiffnesses)");
+                               "the sum of two stiffnesses; a bushing may only sit beside a "
+                               "spherical or revolute joint)");
     }
   }
   if (!spec.gravity) return;

@@ -14,6 +14,8 @@
 #include "master/analysis/modal_id.hpp"
 #include "master/cli/checks.hpp"
 #include "master/cli/commands.hpp"
+#include "master/cli/diagnose_common.hpp"
+#include "master/cli/modes_command.hpp"
 #include "master/coupling/statics.hpp"
 #include "master/diagnosis/diagnose.hpp"
 #include "master/io/atomic_file.hpp"
@@ -21,6 +23,64 @@
 #include "master/system/ssd_reader.hpp"
 
 namespace mowersim::cli {
+
+// Shared with the modal-table path (diagnose_common.hpp).
+std::string cause_name(const diagnosis::Cause& c) { return c.kind + " at " + c.location; }
+
+nlohmann::json parameters_json(const diagnosis::Cause& c, const std::vector<double>& p) {
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < p.size(); ++i) j[c.parameters[i].name] = p[i];
+  return j;
+}
+
+nlohmann::json cause_json(const diagnosis::Cause& c, const std::vector<double>& p) {
+  nlohmann::json j{{"kind", c.kind}, {"location", c.location}, {"parameters", parameters_json(c, p)}};
+  nlohmann::json base = nlohmann::json::object(), units = nlohmann::json::object();
+  for (const auto& q : c.parameters) base[q.name] = q.baseline, units[q.name] = q.unit;
+  j["baseline"] = base;
+  j["units"] = units;
+  return j;
+}
+
+nlohmann::json candidate_json(const std::vector<diagnosis::Cause>& library, const diagnosis::FittedCause& f,
+                              double baseline_bic) {
+  nlohmann::json cj;
+  std::string kind, location;
+  nlohmann::json params = nlohmann::json::array();
+  for (std::size_t i = 0; i < f.causes.size(); ++i) {
+    const auto& c = library[f.causes[i]];
+    kind += (i ? "+" : "") + c.kind;
+    location += (i ? "+" : "") + c.location;
+    params.push_back(parameters_json(c, f.parameters[i]));
+  }
+  cj["kind"] = kind;
+  cj["location"] = location;
+  cj["parameters"] = f.causes.size() == 1 ? params[0] : params;
+  cj["chi2"] = f.chi2;
+  cj["bic"] = f.bic;
+  cj["score"] = baseline_bic - f.bic;
+  return cj;
+}
+
+void put_chosen(nlohmann::json& j, const std::vector<diagnosis::Cause>& library, const diagnosis::FittedCause& c) {
+  j["cause"] = cause_json(library[c.causes[0]], c.parameters[0]);
+  if (c.causes.size() > 1) {
+    for (std::size_t i = 0; i < c.causes.size(); ++i)
+      j["causes"].push_back(cause_json(library[c.causes[i]], c.parameters[i]));
+  }
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string general(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.5g", v);
+  return buf;
+}
 
 namespace {
 using diagnosis::Complex;
@@ -49,22 +109,8 @@ Linearized linearize_system(const fs::path& ssd) {
   return l;
 }
 
-std::string cause_name(const diagnosis::Cause& c) { return c.kind + " at " + c.location; }
 
-nlohmann::json parameters_json(const diagnosis::Cause& c, const std::vector<double>& p) {
-  nlohmann::json j = nlohmann::json::object();
-  for (std::size_t i = 0; i < p.size(); ++i) j[c.parameters[i].name] = p[i];
-  return j;
-}
 
-nlohmann::json cause_json(const diagnosis::Cause& c, const std::vector<double>& p) {
-  nlohmann::json j{{"kind", c.kind}, {"location", c.location}, {"parameters", parameters_json(c, p)}};
-  nlohmann::json base = nlohmann::json::object(), units = nlohmann::json::object();
-  for (const auto& q : c.parameters) base[q.name] = q.baseline, units[q.name] = q.unit;
-  j["baseline"] = base;
-  j["units"] = units;
-  return j;
-}
 
 std::map<int, std::string> parse_node_map(const std::vector<std::string>& items) {
   std::map<int, std::string> m;
@@ -80,16 +126,6 @@ std::map<int, std::string> parse_node_map(const std::vector<std::string>& items)
   return m;
 }
 
-std::string fixed(double v, int digits = 3) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-std::string general(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.5g", v);
-  return buf;
-}
 
 // Rows of the model's outputs for a set's outputs (probe names; -1 where the model has none).
 std::vector<int> output_rows(const coupling::Descriptor& d, const std::vector<std::string>& outputs) {
@@ -366,11 +402,22 @@ int diagnose(const DiagnoseOptions& o) {
   }
   check_output_folder(o.out);
   const auto node_map = parse_node_map(o.node_map);
+  if (!(o.max_noise > 0.0)) throw UsageError("--max-noise " + general(o.max_noise) + ": must be positive");
+  if (!(o.frequency_uncertainty > 0.0 && o.frequency_uncertainty < 1.0)) {
+    throw UsageError("--frequency-uncertainty " + general(o.frequency_uncertainty) + ": must be in (0, 1)");
+  }
+  if (diagnosis::is_modal_table(o.measured.front())) {
+    if (o.measured.size() != 1) {
+      throw UsageError("--measured: a modal table (" + o.measured.front().string() +
+                       ") is diagnosed alone, not with other measured files");
+    }
+    return diagnose_modal_table(o);
+  }
   std::vector<diagnosis::MeasuredFrf> sets;
   for (std::size_t i = 0; i < o.measured.size(); ++i) {
     if (diagnosis::is_modal_table(o.measured[i])) {
       throw std::runtime_error(o.measured[i].string() +
-                               ": a modal table; diagnose needs FRFs (UFF 58 or CSV), see docs/diagnosis.md");
+                               ": a modal table among FRF files; give it to diagnose alone (docs/diagnosis.md)");
     }
     sets.push_back(diagnosis::read_measured(o.measured[i], node_map));
     if (!o.amplitudes.empty()) sets.back().amplitude = o.amplitudes[i];
@@ -388,6 +435,7 @@ int diagnose(const DiagnoseOptions& o) {
   diagnosis::DiagnosisOptions options;
   options.fmin_hz = o.fmin_hz;
   options.fmax_hz = o.fmax_hz;
+  options.max_sigma = o.max_noise;
   options.causes.kinds = o.kinds;
   for (const auto& s : sets)
     if (s.amplitude) options.causes.level_amplitudes.push_back(*s.amplitude);
@@ -421,35 +469,16 @@ int diagnose(const DiagnoseOptions& o) {
   j["chi2_per_point_before"] = dg.chi2_per_point_before;
   j["chi2_per_point_after"] = dg.chi2_per_point_after;
   j["significance_threshold"] = dg.threshold;
+  j["chi2_heldout_before"] = dg.chi2_heldout_before;
+  j["chi2_heldout_best"] = dg.chi2_heldout_best;
+  j["heldout_threshold"] = dg.heldout_threshold;
   j["fit_points"] = dg.num_fit_points;
+  j["masked_fraction"] = dg.masked_fraction;
   j["library_size"] = dg.library.size();
   j["cause"] = nullptr;
-  if (dg.chosen) {
-    const auto& c = *dg.chosen;
-    if (c.causes.size() == 1) {
-      j["cause"] = cause_json(dg.library[c.causes[0]], c.parameters[0]);
-    } else {
-      j["cause"] = cause_json(dg.library[c.causes[0]], c.parameters[0]);
-      for (std::size_t i = 0; i < c.causes.size(); ++i)
-        j["causes"].push_back(cause_json(dg.library[c.causes[i]], c.parameters[i]));
-    }
-  }
+  if (dg.chosen) put_chosen(j, dg.library, *dg.chosen);
   for (const auto& f : dg.ranked) {
-    nlohmann::json cj;
-    std::string kind, location;
-    nlohmann::json params = nlohmann::json::array();
-    for (std::size_t i = 0; i < f.causes.size(); ++i) {
-      const auto& c = dg.library[f.causes[i]];
-      kind += (i ? "+" : "") + c.kind;
-      location += (i ? "+" : "") + c.location;
-      params.push_back(parameters_json(c, f.parameters[i]));
-    }
-    cj["kind"] = kind;
-    cj["location"] = location;
-    cj["parameters"] = f.causes.size() == 1 ? params[0] : params;
-    cj["chi2"] = f.chi2;
-    cj["bic"] = f.bic;
-    cj["score"] = dg.bic_baseline - f.bic;
+    nlohmann::json cj = candidate_json(dg.library, f, dg.bic_baseline);
     cj["error_after"] = f.error_heldout_db;
     j["candidates"].push_back(cj);
   }
@@ -576,7 +605,7 @@ void add_diagnose_command(CLI::App& app, DiagnoseOptions& options, CLI::App*& cm
                            "What the simulation gets wrong against measured FRFs, its cause, the "
                            "extended system and its gain (docs/diagnosis.md)");
   cmd->add_option("system", o->ssd, "System structure file (.ssd)")->required();
-  cmd->add_option("--measured", o->measured, "Measured FRFs (UFF 58 or CSV), one file per excitation level")
+  cmd->add_option("--measured", o->measured, "Measured FRFs (UFF 58 or CSV), one file per excitation level, or one modal table (CSV mode,frequency_hz[,damping_ratio])")
       ->required();
   cmd->add_option("--amplitudes", o->amplitudes, "Excitation amplitude of each file, N (else from the files)")
       ->delimiter(',');
@@ -586,6 +615,14 @@ void add_diagnose_command(CLI::App& app, DiagnoseOptions& options, CLI::App*& cm
   cmd->add_option("--fmin", o->fmin_hz, "Lowest line used, Hz (0: all)")->capture_default_str();
   cmd->add_option("--fmax", o->fmax_hz, "Highest line used, Hz (0: all)")->capture_default_str();
   cmd->add_option("--fcut", o->fcut_hz, "Modes kept in the modal model up to, Hz (0: max(4 fmax, 150))")
+      ->capture_default_str();
+  cmd->add_option("--max-noise", o->max_noise,
+                  "FRFs: lines whose noise estimate exceeds this (log units, one standard deviation per part) are left out")
+      ->capture_default_str();
+  cmd->add_option("--column", o->column,
+                  "Modal table: the frequency column (default frequency_hz, or the only *_hz column)");
+  cmd->add_option("--frequency-uncertainty", o->frequency_uncertainty,
+                  "Modal table: relative uncertainty of the measured frequencies (one standard deviation)")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
 }
@@ -670,16 +707,25 @@ int synthesize(const SynthesizeOptions& o) {
                                        ext.d.input_names.begin());
     if (input >= static_cast<int>(ext.d.input_names.size())) throw std::runtime_error("synthesize: the system has no probe P2");
     Eigen::MatrixXcd h(ext.d.output_names.size(), lines.size());
-    if (o.solver == "exact") {
+    bool exact = o.solver == "exact";
+    if (!exact) {
+      try {
+        const diagnosis::ModalModel m = diagnosis::modal_model(ext.d, 400.0);
+        std::vector<int> rows(ext.d.output_names.size());
+        for (std::size_t r = 0; r < rows.size(); ++r) rows[r] = static_cast<int>(r);
+        h = diagnosis::model_receptance(m, {}, {}, {}, 0, rows, input, lines);
+      } catch (const std::runtime_error& e) {
+        // A large stiffness-proportional damping puts the slow real poles of every overdamped
+        // high mode near -1/beta, inside the band: the eigen-solution may not converge there.
+        std::fprintf(stderr, "mowersim: synthesize: the modal model failed (%s); solving each line exactly\n", e.what());
+        exact = true;
+      }
+    }
+    if (exact) {
       coupling::Descriptor d1 = ext.d;
       d1.b = coupling::SparseMatrix(d1.b.col(input));
       const analysis::FrfSet frf = analysis::analytic_frf(d1, lines, analysis::FrfQuantity::receptance);
       for (std::size_t i = 0; i < lines.size(); ++i) h.col(i) = frf.h[i].col(0);
-    } else {
-      const diagnosis::ModalModel m = diagnosis::modal_model(ext.d, 400.0);
-      std::vector<int> rows(ext.d.output_names.size());
-      for (std::size_t r = 0; r < rows.size(); ++r) rows[r] = static_cast<int>(r);
-      h = diagnosis::model_receptance(m, {}, {}, {}, 0, rows, input, lines);
     }
     diagnosis::MeasuredFrf meas;
     meas.quantity = quantity;
@@ -702,6 +748,23 @@ int synthesize(const SynthesizeOptions& o) {
     diagnosis::write_measured_uff(meas, nodes, file, "mowersim synthesize " + o.effect);
     truth["measured"].push_back(file.string());
     truth["amplitudes"].push_back(amplitudes[l]);
+  }
+  if (o.modal_table) {
+    // The frequencies an experimental modal analysis of the truth would list (as the paper's EXP
+    // column): its named modes below fmax, with noise from a stream of their own.
+    const ModalSolution ms = solve_named_modes(system::read_ssd(o.out / "truth_level1" / "system.ssd"), o.fmax_hz);
+    std::mt19937_64 frequency_rng(o.seed + 0x9e3779b9u);
+    std::ostringstream csv;
+    csv.precision(8);
+    csv << "# mowersim synthesize " << o.effect << ": named modes below " << o.fmax_hz
+        << " Hz, relative frequency noise " << o.frequency_noise << "\nmode,frequency_hz\n";
+    for (const auto& m : ms.modes) {
+      if (m.mode.rigid || m.mode.natural_frequency_hz < o.fmin_hz) continue;
+      csv << m.name.name << "," << m.mode.natural_frequency_hz * (1.0 + o.frequency_noise * normal(frequency_rng)) << "\n";
+    }
+    io::write_file_atomically(o.out / "measured_modes.csv", csv.str());
+    truth["modal_table"] = (o.out / "measured_modes.csv").string();
+    truth["frequency_noise"] = o.frequency_noise;
   }
   io::write_file_atomically(o.out / "truth.json", truth.dump(2) + "\n");
   std::printf("synthesized %zu measured file(s) with effect %s in %s (truth.json)\n", amplitudes.size(),
@@ -727,6 +790,11 @@ void add_synthesize_command(CLI::App& app, SynthesizeOptions& options, CLI::App*
   cmd->add_option("--quantity", o->quantity, "receptance, mobility or accelerance")->capture_default_str();
   cmd->add_option("--solver", o->solver, "modal (modes to 400 Hz + residual) or exact (sparse LU per line)")
       ->check(CLI::IsMember({"modal", "exact"}))
+      ->capture_default_str();
+  cmd->add_flag("--modal-table", o->modal_table,
+               "Also write measured_modes.csv: the truth's named modes below fmax (mode,frequency_hz)");
+  cmd->add_option("--frequency-noise", o->frequency_noise,
+                  "Relative noise of the modal table's frequencies (one standard deviation)")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
 }

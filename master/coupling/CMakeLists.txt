@@ -27,7 +27,7 @@ target_link_libraries(mowersim_coupling PUBLIC
 target_compile_features(mowersim_coupling PUBLIC cxx_std_20)
 
 # Timing program bench/coupling_bench.cpp (plain std::chrono; results in docs/coupling.md).
-add_executable(coupling_bench ${PROJECT_SOURCE_DIR}/bench/coupling_bench.cpp)
+add_executable(coupling_bench EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/bench/coupling_bench.cpp)
 target_link_libraries(coupling_bench PRIVATE mowersim_coupling)
 target_compile_definitions(coupling_bench PRIVATE MOWERSIM_FMU_DIR="${MOWERSIM_FMU_DIR}")
 foreach(n ${MOWERSIM_FMU_NAMES})

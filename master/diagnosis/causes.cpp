@@ -189,6 +189,13 @@ std::vector<Cause> cause_library(const system::SystemSpec& spec, const Descripto
   if (wanted("joint_rotational_stiffness")) {
     for (const auto& j : spec.joints) {
       if (j.type != system::JointType::spherical && j.type != system::JointType::revolute) continue;
+      // Not at a tire's hub: the wheel's spin and tilt there are zero modes of the linearization,
+      // which the modal model leaves out, so a stiffness on them cannot be projected on it (a
+      // blind case at hub_fr came out as a 0.4 kg mass elsewhere; docs/diagnosis.md).
+      const auto is_tire = [&](const system::PortRef& r) {
+        return std::find(tires.begin(), tires.end(), r.component) != tires.end();
+      };
+      if (is_tire(j.a) || (!j.b.is_ground() && is_tire(j.b))) continue;
       const int ga = port_index(d, j.a.component, j.a.port);
       const int gb = j.b.is_ground() ? -1 : port_index(d, j.b.component, j.b.port);
       if (ga < 0) continue;
@@ -227,6 +234,51 @@ std::vector<Cause> cause_library(const system::SystemSpec& spec, const Descripto
         for (const auto& u : axes)
           for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 3; ++c) k[(3 + r) * 6 + 3 + c] += p[0] * u[r] * u[c];
+        e.joints.push_back({name + "_rotational_stiffness", "bushing", a, b, k});
+        return e;
+      };
+      out.push_back(std::move(cause));
+    }
+  }
+
+  // joint_rotational_stiffness of a fixed joint that is not rigid: its three rotation rows
+  // 0 = D z become D z + c lambda = 0 (a compliance c = 1/k in rad/(N m) between the reaction
+  // moment and the relative rotation; c = 0 is the rigid joint). In the extended system the joint
+  // becomes spherical with a bushing of k I about the three axes beside it.
+  if (wanted("joint_rotational_stiffness")) {
+    static const char* kRot[] = {"rx", "ry", "rz"};
+    for (const auto& j : spec.joints) {
+      if (j.type != system::JointType::fixed || j.b.is_ground()) continue;
+      // Only where the two ports coincide: a spherical joint between ports apart is refused by
+      // every command (the plate's welds sit 31.5 mm above the rails' axis).
+      const int pa = port_index(d, j.a.component, j.a.port), pb = port_index(d, j.b.component, j.b.port);
+      if (pa < 0 || pb < 0 || (d.ports[pa].position - d.ports[pb].position).norm() > 1e-3) continue;
+      std::vector<std::pair<int, int>> rows;  // (row of A, column of its multiplier)
+      for (const char* r : kRot) {
+        const int row = index_of(d.row_names, j.name + "." + r);
+        const int col = index_of(d.z_names, j.name + "." + r);
+        if (row >= 0 && col >= 0) rows.push_back({row, col});
+      }
+      if (rows.size() != 3) continue;  // rows dropped as redundant: no compliance to give
+      Eigen::MatrixXcd sum = Eigen::MatrixXcd::Zero(model.s.size(), model.s.size());
+      for (const auto& [row, col] : rows) sum += project(model, unit_col(n, row), unit_row(n, col));
+      Cause cause;
+      cause.kind = "joint_rotational_stiffness";
+      cause.location = j.name;
+      // First order in c on the constrained modes: within 0.5 % of the extended system up to
+      // 5e-5 at the engine's bolts and 5e-6 at the plate's welds; beyond, it over-states the
+      // effect (the exact one saturates as the joint tends to spherical), hence the bound.
+      cause.parameters = {{"compliance", "rad/(N.m)", 0.0, 0.0, 2e-5, 1e-6}};
+      cause.terms.push_back(term(false, sum, [](const std::vector<double>& p, int) { return p[0]; }));
+      const std::string a = j.a.component + "." + j.a.port;
+      const std::string b = j.b.component + "." + j.b.port;
+      const std::string name = j.name;
+      cause.edit = [a, b, name](const std::vector<double>& p, int) {
+        SystemEdit e;
+        if (!(p[0] > 0.0)) return e;
+        std::vector<double> k(36, 0.0);
+        for (int r = 3; r < 6; ++r) k[r * 6 + r] = 1.0 / p[0];
+        e.joint_types[name] = "spherical";
         e.joints.push_back({name + "_rotational_stiffness", "bushing", a, b, k});
         return e;
       };
@@ -534,6 +586,13 @@ void write_extended_system(const system::SystemSpec& spec, const std::vector<Sys
     for (const auto& [p, v] : e.parameters) {
       ssv << "    <ssv:Parameter name=\"" << p << "\"><ssv:Real value=\"" << number(v)
           << "\"/></ssv:Parameter>\n";
+    }
+    for (const auto& [joint, type] : e.joint_types) {
+      for (auto c : mechanics.children()) {
+        if (local_name(c.name()) == "Joint" && joint == c.attribute("name").value()) {
+          c.attribute("type").set_value(type.c_str());
+        }
+      }
     }
     for (const auto& [probe, gain] : e.probe_gains) {
       for (auto c : mechanics.children()) {

@@ -39,6 +39,7 @@ struct SystemEdit {
   std::vector<Joint> joints;
   std::vector<std::pair<std::string, double>> parameters;  // "component.variable" = value
   std::map<std::string, double> probe_gains;               // probe -> gain
+  std::map<std::string, std::string> joint_types;          // joint -> its new type
 };
 
 struct Cause {
@@ -60,7 +61,8 @@ struct CauseOptions {
 };
 
 // Every candidate of the library for this system: added masses at every port of every
-// component but the tires, rotational stiffness at every spherical and revolute joint, the
+// component but the tires, rotational stiffness at every spherical and revolute joint (but at a
+// tire's hub: the wheel's spin and tilt are zero modes, out of the modal model), the
 // stiffness and damping of each tire, the damping of each structure (components with a
 // rayleigh_beta), the shaker's armature at the input probe, the gain of each probe, and with two
 // or more levels the amplitude-dependent stiffness of all tires.

@@ -3,9 +3,12 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+
+#include "master/diagnosis/least_squares.hpp"
 
 namespace mowersim::diagnosis {
 
@@ -88,16 +91,19 @@ struct Problem {
       const int nf = static_cast<int>(fit[b].omega.size()), nh = static_cast<int>(held[b].omega.size());
       for (int o = 0; o < no; ++o) {
         std::vector<double> seq;
+        std::vector<bool> used;  // the line's noise is below max_sigma (residual not masked)
         for (int i = 0; i < nf + nh; ++i) {
           const bool from_fit = i % 2 == 0;
           const int k = i / 2;
           if (from_fit ? k >= nf : k >= nh) break;
+          used.push_back(std::isfinite(from_fit ? fit[b].sigma(o, k) : held[b].sigma(o, k)));
           for (int part = 0; part < 2; ++part) {
             seq.push_back(from_fit ? rf[af + (o * nf + k) * 2 + part] : rh[ah + (o * nh + k) * 2 + part]);
           }
         }
         const int n = static_cast<int>(seq.size()) / 2;
         for (int i = 1; i + 1 < n; ++i) {
+          if (!used[i - 1] || !used[i] || !used[i + 1]) continue;
           for (int part = 0; part < 2; ++part) {
             const double d = seq[2 * i + part] - 0.5 * (seq[2 * (i - 1) + part] + seq[2 * (i + 1) + part]);
             sum += d * d;
@@ -158,102 +164,18 @@ struct Problem {
   }
 };
 
-// Flattened parameters of a set of causes.
-struct Layout {
-  std::vector<int> causes;
-  std::vector<const CauseParameter*> params;
-  std::vector<std::vector<double>> split(const Eigen::VectorXd& x) const {
-    std::vector<std::vector<double>> p;
-    int at = 0;
-    for (std::size_t c = 0; c < causes.size(); ++c) {
-      p.emplace_back();
-      const int np = static_cast<int>(counts[c]);
-      for (int j = 0; j < np; ++j) p.back().push_back(x[at++]);
-    }
-    return p;
-  }
-  std::vector<std::size_t> counts;
-};
-
-Layout layout(const std::vector<Cause>& lib, const std::vector<int>& causes) {
-  Layout l;
-  l.causes = causes;
-  for (int c : causes) {
-    l.counts.push_back(lib[c].parameters.size());
-    for (const auto& p : lib[c].parameters) l.params.push_back(&p);
-  }
-  return l;
-}
-
-Eigen::VectorXd clamp(const Layout& l, Eigen::VectorXd x) {
-  for (int j = 0; j < x.size(); ++j) x[j] = std::clamp(x[j], l.params[j]->lower, l.params[j]->upper);
-  return x;
-}
-
-// Bounded Levenberg-Marquardt in the parameters over their scales, forward-difference Jacobian.
-Eigen::VectorXd levenberg_marquardt(const Problem& pb, const Layout& l, Eigen::VectorXd x, double& chi2,
-                                    int max_iterations = 30) {
-  const int np = static_cast<int>(x.size());
-  Eigen::VectorXd scale(np);
-  for (int j = 0; j < np; ++j) scale[j] = l.params[j]->scale;
-  x = clamp(l, x);
-  Eigen::VectorXd r = pb.residual(pb.fit, l.causes, l.split(x));
-  chi2 = r.squaredNorm();
-  double mu = 1e-3;
-  for (int it = 0; it < max_iterations; ++it) {
-    Eigen::MatrixXd jac(r.size(), np);
-    for (int j = 0; j < np; ++j) {
-      Eigen::VectorXd xs = x;
-      double h = 1e-3 * std::max(scale[j], 1e-3 * std::abs(x[j]));
-      if (xs[j] + h > l.params[j]->upper) h = -h;
-      xs[j] += h;
-      jac.col(j) = (pb.residual(pb.fit, l.causes, l.split(xs)) - r) / h * scale[j];
-    }
-    const Eigen::MatrixXd jtj = jac.transpose() * jac;
-    const Eigen::VectorXd g = jac.transpose() * r;
-    bool improved = false;
-    for (int tries = 0; tries < 8 && !improved; ++tries) {
-      Eigen::MatrixXd a = jtj;
-      for (int j = 0; j < np; ++j) a(j, j) += mu * std::max(jtj(j, j), 1e-12);
-      const Eigen::VectorXd step = -a.ldlt().solve(g);
-      const Eigen::VectorXd xn = clamp(l, x + scale.cwiseProduct(step));
-      const Eigen::VectorXd rn = pb.residual(pb.fit, l.causes, l.split(xn));
-      const double cn = rn.squaredNorm();
-      if (std::isfinite(cn) && cn < chi2) {
-        const double gain = (chi2 - cn) / chi2;
-        x = xn, r = rn, chi2 = cn, mu = std::max(mu / 4, 1e-9), improved = true;
-        if (gain < 1e-8) return x;
-      } else {
-        mu *= 8;
-      }
-    }
-    if (!improved) break;
-  }
-  return x;
+// The fit lines' residual as a function of the flattened parameters of `l`.
+ResidualFunction fit_residual(const Problem& pb, const Layout& l) {
+  return [&pb, l](const Eigen::VectorXd& x) { return pb.residual(pb.fit, l.causes, l.split(x)); };
 }
 
 // Scan of the first parameter (all level parameters together for amplitude_tire_stiffness)
 // over multiples of its scale, then LM.
 FittedCause fit_single(const Problem& pb, int cause) {
   const Layout l = layout(pb.library, {cause});
-  const Cause& c = pb.library[cause];
-  Eigen::VectorXd x0(l.params.size());
-  for (int j = 0; j < x0.size(); ++j) x0[j] = l.params[j]->baseline;
-  const bool together = c.kind == "amplitude_tire_stiffness";
-  Eigen::VectorXd best = x0;
-  double best_chi2 = pb.residual(pb.fit, l.causes, l.split(x0)).squaredNorm();
-  static const double kSteps[] = {-30, -10, -5, -3, -2, -1, -0.5, 0.5, 1, 2, 3, 5, 10, 30, 100, 300, 1000, 3000};
-  for (double s : kSteps) {
-    Eigen::VectorXd x = x0;
-    const double v = l.params[0]->baseline + s * l.params[0]->scale;
-    if (v < l.params[0]->lower || v > l.params[0]->upper) continue;
-    if (together) x.setConstant(v);
-    else x[0] = v;
-    const double chi2 = pb.residual(pb.fit, l.causes, l.split(x)).squaredNorm();
-    if (std::isfinite(chi2) && chi2 < best_chi2) best = x, best_chi2 = chi2;
-  }
-  double chi2 = best_chi2;
-  const Eigen::VectorXd x = levenberg_marquardt(pb, l, best, chi2);
+  double chi2 = 0.0;
+  const Eigen::VectorXd x =
+      scan_and_fit(fit_residual(pb, l), l, pb.library[cause].kind == "amplitude_tire_stiffness", chi2);
   FittedCause f;
   f.causes = {cause};
   f.parameters = l.split(x);
@@ -262,21 +184,41 @@ FittedCause fit_single(const Problem& pb, int cause) {
   return f;
 }
 
+// Both causes from their single fits.
 FittedCause fit_pair(const Problem& pb, const FittedCause& a, const FittedCause& b) {
   const Layout l = layout(pb.library, {a.causes[0], b.causes[0]});
-  Eigen::VectorXd x(l.params.size());
-  int at = 0;
-  for (double v : a.parameters[0]) x[at++] = v;
-  for (double v : b.parameters[0]) x[at++] = v;
-  // Start from the better of: both fitted values, or each alone at its value.
   double chi2 = 0.0;
-  const Eigen::VectorXd fitted = levenberg_marquardt(pb, l, x, chi2, 40);
+  const Eigen::VectorXd fitted =
+      levenberg_marquardt(fit_residual(pb, l), l, Layout::flatten({a.parameters[0], b.parameters[0]}), chi2, 40);
   FittedCause f;
   f.causes = l.causes;
   f.parameters = l.split(fitted);
   f.chi2 = chi2;
   f.num_parameters = static_cast<int>(fitted.size());
   return f;
+}
+
+// Causes of the same kind at the nodes within `reach` of the node of `cause` on the same
+// structure ("longeron_left.n12": n10 .. n14); none for a location that is not a node.
+std::vector<int> node_neighbours(const std::vector<Cause>& library, int cause, int reach) {
+  auto node = [](const std::string& location, std::string& structure) {
+    const auto dot = location.rfind(".n");
+    if (dot == std::string::npos || dot + 2 >= location.size()) return -1;
+    const std::string digits = location.substr(dot + 2);
+    if (digits.find_first_not_of("0123456789") != std::string::npos) return -1;
+    structure = location.substr(0, dot);
+    return std::stoi(digits);
+  };
+  std::string structure;
+  const int at = node(library[cause].location, structure);
+  std::vector<int> out;
+  if (at < 0) return out;
+  for (int c = 0; c < static_cast<int>(library.size()); ++c) {
+    std::string other;
+    const int k = library[c].kind == library[cause].kind ? node(library[c].location, other) : -1;
+    if (c != cause && k >= 0 && other == structure && std::abs(k - at) <= reach) out.push_back(c);
+  }
+  return out;
 }
 
 }  // namespace
@@ -351,7 +293,9 @@ Diagnosis diagnose(const system::SystemSpec& spec, const coupling::Descriptor& d
         for (int o = 0; o < no; ++o) {
           const Complex v = h(cols[o], lines[i]);
           b.log_h(o, i) = std::log(v);
-          b.sigma(o, i) = sigma(cols[o], lines[i]);
+          // Lines noisier than max_sigma are masked (infinite sigma: no weight anywhere).
+          const double si = sigma(cols[o], lines[i]);
+          b.sigma(o, i) = si > options.max_sigma ? std::numeric_limits<double>::infinity() : si;
           b.mag_db(o, i) = 20 * std::log10(std::abs(v));
         }
       }
@@ -363,9 +307,20 @@ Diagnosis diagnose(const system::SystemSpec& spec, const coupling::Descriptor& d
   }
   const int M = static_cast<int>(out.library.size());
   const Eigen::VectorXd r0 = pb.residual(pb.fit, {}, {});
-  const int N = static_cast<int>(r0.size());
+  auto unmasked = [](const std::vector<Block>& blocks) {
+    int n = 0;
+    for (const auto& b : blocks) n += 2 * static_cast<int>(b.sigma.array().isFinite().count());
+    return n;
+  };
+  const int N = unmasked(pb.fit);
   out.num_fit_points = N;
-  for (const auto& b : pb.held) out.num_heldout_points += 2 * static_cast<int>(b.log_h.size());
+  out.num_heldout_points = unmasked(pb.held);
+  out.masked_fraction = 1.0 - static_cast<double>(N + out.num_heldout_points) /
+                                  std::max<double>(1.0, r0.size() + 2.0 * [&] {
+                                    long n = 0;
+                                    for (const auto& b : pb.held) n += b.log_h.size();
+                                    return n;
+                                  }());
   out.chi2_baseline = r0.squaredNorm();
   out.bic_baseline = out.chi2_baseline;
   out.chi2_per_point_before = out.chi2_baseline / std::max(N, 1);
@@ -376,7 +331,7 @@ Diagnosis diagnose(const system::SystemSpec& spec, const coupling::Descriptor& d
     int count = 0;
     for (const auto& b : pb.held)
       for (int i = 0; i < b.sigma.size(); ++i)
-        weight += 1.0 / (b.sigma.data()[i] * b.sigma.data()[i]), ++count;
+        if (std::isfinite(b.sigma.data()[i])) weight += 1.0 / (b.sigma.data()[i] * b.sigma.data()[i]), ++count;
     out.noise_db = count ? 20 / std::log(10.0) * std::sqrt(count / weight) : 0.0;
   }
   // The noise estimate's own error, measured on the baseline's residual: chi^2 differences are
@@ -384,31 +339,12 @@ Diagnosis diagnose(const system::SystemSpec& spec, const coupling::Descriptor& d
   out.kappa2_before = std::max(1.0, pb.roughness({}, {}));
   out.threshold = (2.0 * std::log(std::max(M, 1)) + 10.0) * out.kappa2_before;
 
-  // Sensitivity ranking: the chi^2 of one bounded Gauss-Newton step from the baseline, and of
-  // a third and three times that step (a cheap look at the non-linearity).
+  // Sensitivity ranking: the chi^2 decrease of one bounded Gauss-Newton step from the baseline
+  // and of a coarse scan of the first parameter (least_squares.hpp, sensitivity_score).
   auto t0 = std::chrono::steady_clock::now();
   for (int c = 0; c < M; ++c) {
     const Layout l = layout(out.library, {c});
-    const int np = static_cast<int>(l.params.size());
-    Eigen::VectorXd x0(np), scale(np);
-    for (int j = 0; j < np; ++j) x0[j] = l.params[j]->baseline, scale[j] = l.params[j]->scale;
-    Eigen::MatrixXd jac(N, np);
-    for (int j = 0; j < np; ++j) {
-      Eigen::VectorXd xs = x0;
-      double h = 1e-2 * scale[j];
-      if (xs[j] + h > l.params[j]->upper) h = -h;
-      xs[j] += h;
-      jac.col(j) = (pb.residual(pb.fit, l.causes, l.split(xs)) - r0) / h * scale[j];
-    }
-    const Eigen::MatrixXd jtj = jac.transpose() * jac + 1e-12 * Eigen::MatrixXd::Identity(np, np);
-    const Eigen::VectorXd step = -jtj.ldlt().solve(jac.transpose() * r0);
-    double best = out.chi2_baseline;
-    for (double f : {1.0 / 3.0, 1.0, 3.0}) {
-      const Eigen::VectorXd x = clamp(l, x0 + f * scale.cwiseProduct(step));
-      const double chi2 = pb.residual(pb.fit, l.causes, l.split(x)).squaredNorm();
-      if (std::isfinite(chi2)) best = std::min(best, chi2);
-    }
-    out.sensitivity.push_back({c, out.chi2_baseline - best});
+    out.sensitivity.push_back({c, sensitivity_score(fit_residual(pb, l), l, r0)});
   }
   std::sort(out.sensitivity.begin(), out.sensitivity.end(),
             [](const auto& a, const auto& b) { return a.second > b.second; });
@@ -423,11 +359,35 @@ Diagnosis diagnose(const system::SystemSpec& spec, const coupling::Descriptor& d
     singles.push_back(std::move(f));
   }
   std::sort(singles.begin(), singles.end(), [](const auto& a, const auto& b) { return a.bic < b.bic; });
+  // Along a structure: the best cause at a node is fitted at the neighbouring nodes too, until
+  // the best stays where it is. A large effect ranks its own node below others (the ranking
+  // looks at small changes; 9.7 kg at longeron_left.n37 had its node 17th, and came out at n38).
+  for (int round = 0; round < 20 && !singles.empty(); ++round) {
+    const int best_cause = singles.front().causes[0];
+    bool added = false;
+    for (int c : node_neighbours(out.library, best_cause, 2)) {
+      if (std::any_of(singles.begin(), singles.end(), [c](const auto& f) { return f.causes[0] == c; })) continue;
+      FittedCause f = fit_single(pb, c);
+      f.ranking_score = 0.0;
+      for (const auto& [k, score] : out.sensitivity)
+        if (k == c) f.ranking_score = score;
+      f.bic = f.chi2 + f.num_parameters * std::log(static_cast<double>(N));
+      singles.push_back(std::move(f));
+      added = true;
+    }
+    std::sort(singles.begin(), singles.end(), [](const auto& a, const auto& b) { return a.bic < b.bic; });
+    if (!added || singles.front().causes[0] == best_cause) break;
+  }
   out.seconds_fits = seconds_since(t0);
   out.ranked = singles;
   if (singles.empty()) return out;
   FittedCause best = singles.front();
-  out.significant = out.bic_baseline - best.bic > out.threshold;
+  out.chi2_heldout_before = pb.residual(pb.held, {}, {}).squaredNorm();
+  out.heldout_threshold = 10.0 * out.kappa2_before;
+  auto heldout_chi2 = [&](const FittedCause& f) { return pb.residual(pb.held, f.causes, f.parameters).squaredNorm(); };
+  out.chi2_heldout_best = heldout_chi2(best);
+  out.significant = out.bic_baseline - best.bic > out.threshold &&
+                    out.chi2_heldout_before - out.chi2_heldout_best > out.heldout_threshold;
   // One cause that leaves a misfit: pairs of the best singles.
   t0 = std::chrono::steady_clock::now();
   if (out.significant && best.chi2 / N > 1.5) {
@@ -440,8 +400,10 @@ Diagnosis diagnose(const system::SystemSpec& spec, const coupling::Descriptor& d
       }
     }
     std::sort(out.ranked.begin(), out.ranked.end(), [](const auto& a, const auto& b) { return a.bic < b.bic; });
-    if (out.ranked.front().causes.size() == 2 && best.bic - out.ranked.front().bic > out.threshold) {
+    if (out.ranked.front().causes.size() == 2 && best.bic - out.ranked.front().bic > out.threshold &&
+        out.chi2_heldout_best - heldout_chi2(out.ranked.front()) > out.heldout_threshold) {
       best = out.ranked.front();
+      out.chi2_heldout_best = heldout_chi2(best);
     }
   }
   out.seconds_pairs = seconds_since(t0);

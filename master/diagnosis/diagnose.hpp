@@ -28,6 +28,11 @@ struct DiagnosisOptions {
   double fmin_hz = 0.0, fmax_hz = 0.0;  // band used (0: all measured lines)
   int fit_count = 12, pair_count = 5;
   double noise_floor = 1e-3;           // lower bound of the per-line noise (log units)
+  // Lines whose noise estimate exceeds this are left out of every measure: there the log of a
+  // noise floor is biased (an anti-resonance filled by noise reads high; for additive complex
+  // noise E log|H + n| - log|H| = E1(|H|^2 / E|n|^2) / 2, 3e-4 at sigma 0.3, 0.28 at sigma 1), a
+  // bias common to fit and held-out lines that more damping would "explain".
+  double max_sigma = 0.3;
   CauseOptions causes;
 };
 
@@ -43,7 +48,8 @@ struct FittedCause {
 
 struct Diagnosis {
   std::vector<Cause> library;
-  int num_fit_points = 0, num_heldout_points = 0;  // real residuals (2 per line and output)
+  int num_fit_points = 0, num_heldout_points = 0;  // real residuals (2 per line and output), unmasked
+  double masked_fraction = 0.0;  // of all lines and outputs, left out for their noise (max_sigma)
   double chi2_baseline = 0.0, bic_baseline = 0.0;
   // Held-out error: RMS of 20 log10 |H / H_measured| over the held-out lines and responses,
   // each weighted by 1 / sigma^2 (its noise): the lines the measurement is sure of count most.
@@ -53,6 +59,10 @@ struct Diagnosis {
   // held-out lines (their noise is independent, their misfit nearly equal), weighted RMS.
   double model_error_before_db = 0.0, model_error_after_db = 0.0;
   double threshold = 0.0;      // BIC decrease needed to call a change significant
+  // chi^2 on the held-out lines, of the baseline and of the best candidate: a change is
+  // significant only if the held-out chi^2 falls too (by more than `heldout_threshold`), since a
+  // fit to the noise of the fit lines does nothing for the independent noise of the others.
+  double chi2_heldout_before = 0.0, chi2_heldout_best = 0.0, heldout_threshold = 0.0;
   // Residual roughness in units of the noise estimate (Problem::roughness), of the baseline and
   // of the chosen model: how far off the noise estimate is (1: right).
   double kappa2_before = 1.0, kappa2_after = 1.0;

@@ -554,11 +554,21 @@
           ['text', 'text']);
       }
       if (d.mode_pairs && d.mode_pairs.length) {
-        el('h3', { text: 'Identified modes (LSCF) paired with the model by MAC' }, card);
+        el('h3', { text: d.data === 'modal_table' ? 'Measured modes (modal table) paired with the model by name'
+          : 'Identified modes (LSCF) paired with the model by MAC' }, card);
         const pct = (v) => (v === undefined || v === null ? '—' : (100 * v).toFixed(2) + ' %');
         table(card, ['measured (Hz)', 'damping', 'before (Hz)', 'error', 'MAC', 'after (Hz)', 'error', 'MAC'],
           d.mode_pairs.map((m) => [fixed(m.measured_hz, 2), fixed(m.measured_damping, 4), fixed(m.before_hz, 2), pct(m.before_error), fixed(m.before_mac, 3),
             fixed(m.after_hz, 2), pct(m.after_error), fixed(m.after_mac, 3)]));
+      }
+      if (d.identifiability) {
+        const id = d.identifiability;
+        el('h3', { text: 'What the data can tell' }, card);
+        table(card, ['', 'value'], [
+          ['independent directions of the causes\' patterns', value(id.rank) + ' of ' + value(id.data)],
+          ['singular values', (id.singular_values || []).map((x) => fixed(x, 3)).join(', ')],
+          ['same pattern as ' + value(id.compared_with), value(id.same_pattern_count)],
+          ['fits within 2 of the best BIC', value((id.equivalent_fits || []).length)]], ['text', 'text']);
       }
       if (d.comac && d.comac.length) {
         el('h3', { text: 'COMAC per probe' }, card);

@@ -18,9 +18,11 @@
 #include <random>
 
 #include "master/analysis/frf.hpp"
+#include "master/cli/checks.hpp"
 #include "master/cli/commands.hpp"
 #include "master/cli/diagnose_command.hpp"
 #include "master/cli/frf_command.hpp"
+#include "master/cli/modes_command.hpp"
 #include "master/io/uff58.hpp"
 #include "master/coupling/modal.hpp"
 #include "master/coupling/statics.hpp"
@@ -47,6 +49,7 @@ struct Linear {
 Linear linearize(const fs::path& ssd) {
   Linear l;
   l.spec = system::read_ssd(ssd);
+  cli::check_system(l.spec);  // what every command checks: the extended systems too
   const auto a = cli::load_assembly(l.spec);
   const auto eq = coupling::solve_static_equilibrium(*a, a->start_states());
   l.d = coupling::linearize(*a, 0.0, eq.x, eq.lambda);
@@ -177,6 +180,18 @@ TEST(Causes, ReducedJointRotationalStiffnessMatchesTheExtendedSystem) {
   expect_same_modes("joint_rotational_stiffness", "seat_structure_longeron_left_n12", {2e3}, 5e-3);
 }
 
+// A fixed joint that is not rigid: a compliance c (rad/(N m)) in its three rotations, against
+// the joint made spherical with a bushing of 1/c beside it. First order in c; at an engine
+// bolt, the fit's bound 2e-5 (5e4 N m/rad).
+TEST(Causes, ReducedBoltComplianceMatchesTheExtendedSystem) {
+  expect_same_modes("joint_rotational_stiffness", "engine_plate_bolt_FR", {2e-5}, 1e-3);
+}
+
+// The front axle's pivot (a revolute about x): the bushing beside it, k u u^T about the axis.
+TEST(Causes, ReducedPivotStiffnessMatchesTheExtendedSystem) {
+  expect_same_modes("joint_rotational_stiffness", "front_axle_pivot", {5e3}, 5e-3);
+}
+
 // One blind case: effect drawn from the seed, synthesized through the FMUs, diagnosed.
 struct Effect {
   std::string kind, location;
@@ -297,6 +312,225 @@ TEST(Diagnose, BlindSeed1LowNoise) { expect_found(1, 0.01); }
 TEST(Diagnose, BlindSeed2LowNoise) { expect_found(2, 0.01); }
 TEST(Diagnose, BlindSeed3HigherNoise) { expect_found(3, 0.02); }
 TEST(Diagnose, BlindSeed4HigherNoise) { expect_found(4, 0.02); }
+
+// Any kind of the library but the amplitude-dependent one, at a random place and size within
+// what the FRFs at 1-2 % noise can see (docs/diagnosis.md, "Blind cases"); "none" too.
+Effect draw_any(unsigned seed) {
+  std::mt19937 rng(seed);
+  auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+  auto integer = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
+  auto pick = [&](const std::vector<std::string>& v) { return v[integer(0, static_cast<int>(v.size()) - 1)]; };
+  const std::string kind = pick({"added_mass", "joint_rotational_stiffness", "tire_stiffness", "tire_damping",
+                                 "structural_damping", "shaker_armature", "sensor_gain", "none"});
+  if (kind == "added_mass") {
+    const std::string at = pick({"longeron_left.n" + std::to_string(integer(2, 46)),
+                                 "longeron_right.n" + std::to_string(integer(2, 46)), "engine", "rear_plate",
+                                 "cutting_deck", "plate.weld_L" + std::to_string(integer(1, 8)),
+                                 "plate.weld_R" + std::to_string(integer(1, 8))});
+    return {kind, at, uniform(3.0, 10.0), false};
+  }
+  // The front axle's pivot: the other spherical joints barely show in the FRFs at P1..P6
+  // (docs/diagnosis.md, "Detection limits").
+  if (kind == "joint_rotational_stiffness") return {kind, "front_axle_pivot", uniform(2000.0, 20000.0), false};
+  if (kind == "tire_stiffness") {
+    const double f = uniform(0, 1) < 0.5 ? uniform(0.6, 0.8) : uniform(1.3, 1.7);
+    return {kind, pick({"tire_fl", "tire_fr", "tire_rl", "tire_rr"}), f, true};
+  }
+  if (kind == "tire_damping") return {kind, pick({"tire_fl", "tire_fr", "tire_rl", "tire_rr"}), uniform(2.0, 4.0), true};
+  if (kind == "structural_damping") return {kind, pick({"longeron_left", "longeron_right", "plate"}), uniform(2.5, 5.0), true};
+  if (kind == "shaker_armature") return {kind, "P2", uniform(0.8, 3.0), false};
+  if (kind == "sensor_gain") {
+    const double g = uniform(0, 1) < 0.5 ? uniform(0.75, 0.9) : uniform(1.12, 1.3);
+    return {kind, pick({"P1", "P3", "P4", "P5", "P6"}), g, false};
+  }
+  return {"none", "", 0.0, false};
+}
+
+void expect_any_found(unsigned seed, double noise) {
+  Effect e = draw_any(seed);
+  // The shaker's armature has two values: its mass drawn, its suspension 15 kN/m.
+  const std::string text = e.kind == "none" ? "none" : e.kind == "shaker_armature" ? e.text() + ":15000" : e.text();
+  SCOPED_TRACE("seed " + std::to_string(seed) + ", effect " + text);
+  const nlohmann::json j = run_case(text, noise, seed);
+  if (e.kind == "none") {
+    EXPECT_FALSE(j["significant"].get<bool>());
+    EXPECT_TRUE(j["cause"].is_null());
+  } else {
+    ASSERT_TRUE(j["significant"].get<bool>());
+    ASSERT_TRUE(j["cause"].is_object());
+    EXPECT_EQ(j["cause"]["kind"], e.kind);
+    EXPECT_EQ(j["cause"]["location"], e.location);
+    const double fitted = j["cause"]["parameters"].begin().value().get<double>();
+    const double base = j["cause"]["baseline"].begin().value().get<double>();
+    const double truth = e.relative ? e.value * base : e.value;
+    EXPECT_NEAR(fitted - base, truth - base, 0.25 * std::abs(truth - base));
+    EXPECT_GE(j["gain"].get<double>(), 0.7);
+  }
+  fs::remove_all(j["_dir"].get<std::string>());
+}
+
+TEST(Diagnose, BlindAnyKindSeed21LowNoise) { expect_any_found(21, 0.01); }
+TEST(Diagnose, BlindAnyKindSeed22LowNoise) { expect_any_found(22, 0.01); }
+TEST(Diagnose, BlindAnyKindSeed23HigherNoise) { expect_any_found(23, 0.02); }
+TEST(Diagnose, BlindAnyKindSeed24HigherNoise) { expect_any_found(24, 0.02); }
+
+// The control that came out significant before the noisy lines were left out (structural
+// damping "explained" the noise floor's bias at the anti-resonances).
+TEST(Diagnose, ControlSeed13HigherNoise) {
+  const nlohmann::json j = run_case("none", 0.02, 13);
+  EXPECT_FALSE(j["significant"].get<bool>());
+  EXPECT_TRUE(j["cause"].is_null());
+  fs::remove_all(j["_dir"].get<std::string>());
+}
+
+// Two excitation levels (10 and 40 N), the tires 10 % stiffer at the low one and 15 % softer at
+// the high one: amplitude_tire_stiffness recovers both changes.
+TEST(Diagnose, AmplitudeDependentTireStiffnessFromTwoLevels) {
+  const fs::path dir = scratch("levels");
+  cli::SynthesizeOptions so;
+  so.ssd = kVehicle;
+  so.effect = "amplitude_tire_stiffness:tires:0.1:-0.15";
+  so.amplitudes = {10.0, 40.0};
+  so.noise = 0.01;
+  so.floor = 0.002;
+  so.seed = 12;
+  so.fmin_hz = 2.0;
+  so.resolution_hz = 0.1;
+  so.out = dir / "measured";
+  ASSERT_EQ(cli::synthesize(so), 0);
+  cli::DiagnoseOptions d;
+  d.ssd = kVehicle;
+  d.measured = {dir / "measured" / "measured_level1.uff", dir / "measured" / "measured_level2.uff"};
+  d.out = dir / "diagnosis";
+  ASSERT_EQ(cli::diagnose(d), 0);
+  std::ifstream in(d.out / "diagnosis.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_TRUE(j["cause"].is_object());
+  EXPECT_EQ(j["cause"]["kind"], "amplitude_tire_stiffness");
+  EXPECT_NEAR(j["cause"]["parameters"]["relative_change_level1"].get<double>(), 0.10, 0.025);
+  EXPECT_NEAR(j["cause"]["parameters"]["relative_change_level2"].get<double>(), -0.15, 0.0375);
+  EXPECT_GE(j["gain"].get<double>(), 0.7);
+  fs::remove_all(dir);
+}
+
+// The pivot of the front axle made partly stiff, against FRFs: the ranking once missed it (its
+// first-order step pointed nowhere useful; least_squares.hpp, sensitivity_score).
+TEST(Diagnose, BlindPivotStiffnessAgainstFrfs) {
+  const nlohmann::json j = run_case("joint_rotational_stiffness:front_axle_pivot:3000", 0.02, 11);
+  ASSERT_TRUE(j["cause"].is_object());
+  EXPECT_EQ(j["cause"]["kind"], "joint_rotational_stiffness");
+  EXPECT_EQ(j["cause"]["location"], "front_axle_pivot");
+  EXPECT_NEAR(j["cause"]["parameters"]["stiffness"].get<double>(), 3000.0, 750.0);
+  EXPECT_GE(j["gain"].get<double>(), 0.7);
+  fs::remove_all(j["_dir"].get<std::string>());
+}
+
+// The frequency-only path (docs/diagnosis.md, "A modal table"): synthesize's modal table of the
+// truth (its named modes below 50 Hz through the FMUs, frequencies with 0.3 % noise), diagnosed
+// at that uncertainty.
+nlohmann::json run_table_case(const std::string& effect, unsigned seed) {
+  const fs::path dir = scratch("table" + std::to_string(seed));
+  cli::SynthesizeOptions so;
+  so.ssd = kVehicle;
+  so.effect = effect;
+  so.seed = seed;
+  so.fmin_hz = 2.0;
+  so.fmax_hz = 50.0;
+  so.resolution_hz = 0.25;
+  so.modal_table = true;
+  so.frequency_noise = 0.003;
+  so.out = dir / "measured";
+  EXPECT_EQ(cli::synthesize(so), 0);
+  cli::DiagnoseOptions d;
+  d.ssd = kVehicle;
+  d.measured = {dir / "measured" / "measured_modes.csv"};
+  d.frequency_uncertainty = 0.003;
+  d.out = dir / "diagnosis";
+  EXPECT_EQ(cli::diagnose(d), 0);
+  std::ifstream in(d.out / "diagnosis.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["_dir"] = dir.string();
+  return j;
+}
+
+TEST(DiagnoseModalTable, PivotStiffnessIsFoundFromTheFrequencies) {
+  const nlohmann::json j = run_table_case("joint_rotational_stiffness:front_axle_pivot:5000", 5);
+  ASSERT_TRUE(j["significant"].get<bool>());
+  ASSERT_TRUE(j["cause"].is_object());
+  EXPECT_EQ(j["cause"]["kind"], "joint_rotational_stiffness");
+  EXPECT_EQ(j["cause"]["location"], "front_axle_pivot");
+  EXPECT_NEAR(j["cause"]["parameters"]["stiffness"].get<double>(), 5000.0, 1250.0);
+  // Held out: each mode predicted by the cause fitted to the others.
+  EXPECT_GE(j["gain"].get<double>(), 0.7);
+  // The extended system, through the FMUs, has the frequencies the reduced fit gave (0.5 %).
+  const fs::path dir = j["_dir"].get<std::string>();
+  const cli::ModalSolution ext = cli::solve_named_modes(system::read_ssd(dir / "diagnosis" / "extended.ssd"), 62.5);
+  for (const auto& p : j["mode_pairs"]) {
+    double nearest = 1e9;
+    for (const auto& m : ext.modes)
+      if (!m.mode.rigid && std::abs(m.mode.natural_frequency_hz - p["after_hz"].get<double>()) < std::abs(nearest - p["after_hz"].get<double>()))
+        nearest = m.mode.natural_frequency_hz;
+    EXPECT_NEAR(nearest, p["after_hz"].get<double>(), 5e-3 * nearest) << p.dump();
+  }
+  fs::remove_all(dir);
+}
+
+// Left and right are mirror images in the frequencies: the cause is found up to its mirror
+// image, and the diagnosis says so (fits_as_well, identifiability.same_pattern).
+TEST(DiagnoseModalTable, TireStiffnessIsFoundUpToItsMirrorImage) {
+  const nlohmann::json j = run_table_case("tire_stiffness:tire_rl:*1.5", 5);
+  ASSERT_TRUE(j["cause"].is_object());
+  EXPECT_EQ(j["cause"]["kind"], "tire_stiffness");
+  const std::string at = j["cause"]["location"];
+  std::vector<std::string> alike;
+  for (const auto& a : j["cause"]["fits_as_well"]) alike.push_back(a.get<std::string>());
+  EXPECT_TRUE(at == "tire_rl" || (at == "tire_rr" && std::find(alike.begin(), alike.end(),
+                                                               "tire_stiffness at tire_rl") != alike.end()))
+      << j["cause"].dump();
+  const double k0 = j["cause"]["baseline"]["radial_stiffness"].get<double>();
+  EXPECT_NEAR(j["cause"]["parameters"]["radial_stiffness"].get<double>() - k0, 0.5 * k0, 0.25 * 0.5 * k0);
+  EXPECT_GE(j["gain"].get<double>(), 0.7);
+  EXPECT_GE(j["identifiability"]["same_pattern_count"].get<int>(), 1);
+  fs::remove_all(j["_dir"].get<std::string>());
+}
+
+TEST(DiagnoseModalTable, ControlWithoutEffectGivesNoSignificantDiscrepancy) {
+  const nlohmann::json j = run_table_case("none", 7);
+  EXPECT_FALSE(j["significant"].get<bool>());
+  EXPECT_TRUE(j["cause"].is_null());
+  fs::remove_all(j["_dir"].get<std::string>());
+}
+
+// The paper's EXP column against the bundled vehicle: the baseline's frequencies are those of
+// `modes` (the same linearization, solved by the sparse eigen-solver), and a cause is named only
+// if it predicts the modes it was not fitted to better than the baseline.
+TEST(DiagnoseModalTable, PaperExpColumn) {
+  const fs::path dir = scratch("paper");
+  cli::DiagnoseOptions d;
+  d.ssd = kVehicle;
+  d.measured = {kVehicle.parent_path() / "table2.csv"};
+  d.column = "exp_hz";
+  d.out = dir;
+  ASSERT_EQ(cli::diagnose(d), 0);
+  std::ifstream in(dir / "diagnosis.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const cli::ModalSolution base = cli::solve_named_modes(system::read_ssd(kVehicle), 50.0);
+  const std::vector<double> exp{8.0, 8.3, 10.0, 18.5, 29, 35};
+  ASSERT_EQ(j["mode_pairs"].size(), exp.size());
+  const std::vector<int> match = cli::match_by_name({"roll", "heave", "pitch", "bending", "torsion", "torsion"}, base.modes);
+  for (std::size_t r = 0; r < exp.size(); ++r) {
+    const auto& p = j["mode_pairs"][r];
+    EXPECT_EQ(p["measured_hz"].get<double>(), exp[r]);
+    ASSERT_GE(match[r], 0);
+    EXPECT_NEAR(p["before_hz"].get<double>(), base.modes[match[r]].mode.natural_frequency_hz, 1e-6 * exp[r]);
+  }
+  EXPECT_TRUE(j["significant"].get<bool>()) << "the baseline is tuned to the FE column, 4.8 % RMS off EXP";
+  if (j["cause"].is_object()) {
+    EXPECT_LT(j["error_after"].get<double>(), j["error_before"].get<double>());
+  }
+  EXPECT_EQ(j["identifiability"]["singular_values"].size(), exp.size());
+  fs::remove_all(dir);
+}
 
 }  // namespace
 }  // namespace mowersim::diagnosis::testing

@@ -81,8 +81,9 @@ int drawn_charts(const json& charts, const std::string& kind, int points) {
     ++n;
     EXPECT_GT(c["ink"].get<double>(), 0.01 * c["width"].get<double>() * c["height"].get<double>())
         << c.dump();
-    if (points >= 0)
+    if (points >= 0) {
       for (const auto& k : c["points"]) EXPECT_EQ(k.get<int>(), points) << c["kind"];
+    }
   }
   return n;
 }
@@ -308,8 +309,11 @@ TEST_F(ReportInBrowser, PageThatDiagnoseWritesOverlaysMeasuredBaselineAndExtende
   EXPECT_TRUE(v.requests_outside.empty()) << joined(v.requests_outside);
   // Magnitude and phase at six probes, 2 to 50 Hz every 0.1 Hz: measured, baseline, extended.
   EXPECT_EQ(drawn_charts(v.checks["charts"], "frf", 481), 12);
-  for (const auto& c : v.checks["charts"])
-    if (c["kind"].get<std::string>().rfind("frf", 0) == 0) EXPECT_EQ(c["points"].size(), 3u);
+  for (const auto& c : v.checks["charts"]) {
+    if (c["kind"].get<std::string>().rfind("frf", 0) == 0) {
+      EXPECT_EQ(c["points"].size(), 3u);
+    }
+  }
   EXPECT_GE(drawn_charts(v.checks["charts"], "diagnosis", -1), 1) << "the candidates' chart";
 }
 
