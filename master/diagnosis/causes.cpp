@@ -249,10 +249,13 @@ std::vector<Cause> cause_library(const system::SystemSpec& spec, const Descripto
     static const char* kRot[] = {"rx", "ry", "rz"};
     for (const auto& j : spec.joints) {
       if (j.type != system::JointType::fixed || j.b.is_ground()) continue;
-      // Only where the two ports coincide: a spherical joint between ports apart is refused by
-      // every command (the plate's welds sit 31.5 mm above the rails' axis).
+      // Where the two ports coincide the joint becomes spherical with a rotational bushing beside
+      // it; where they are apart (the plate's welds sit 31.5 mm above the rails' axis), where a
+      // spherical joint is refused, it becomes one bushing: rotational stiffness 1/c, and a
+      // translational one of 1e11 N/m standing for the rigid translation.
       const int pa = port_index(d, j.a.component, j.a.port), pb = port_index(d, j.b.component, j.b.port);
-      if (pa < 0 || pb < 0 || (d.ports[pa].position - d.ports[pb].position).norm() > 1e-3) continue;
+      if (pa < 0 || pb < 0) continue;
+      const bool apart = (d.ports[pa].position - d.ports[pb].position).norm() > 1e-3;
       std::vector<std::pair<int, int>> rows;  // (row of A, column of its multiplier)
       for (const char* r : kRot) {
         const int row = index_of(d.row_names, j.name + "." + r);
@@ -265,21 +268,26 @@ std::vector<Cause> cause_library(const system::SystemSpec& spec, const Descripto
       Cause cause;
       cause.kind = "joint_rotational_stiffness";
       cause.location = j.name;
-      // First order in c on the constrained modes: within 0.5 % of the extended system up to
-      // 5e-5 at the engine's bolts and 5e-6 at the plate's welds; beyond, it over-states the
-      // effect (the exact one saturates as the joint tends to spherical), hence the bound.
-      cause.parameters = {{"compliance", "rad/(N.m)", 0.0, 0.0, 2e-5, 1e-6}};
+      // First order in c on the constrained modes: within 0.1 % of the extended system up to
+      // 2e-5 at the engine's bolts and 5e-6 at the plate's welds; beyond, it over-states the
+      // effect (the exact one saturates as the joint tends to spherical), hence the bounds.
+      cause.parameters = {{"compliance", "rad/(N.m)", 0.0, 0.0, apart ? 5e-6 : 2e-5, apart ? 2.5e-7 : 1e-6}};
       cause.terms.push_back(term(false, sum, [](const std::vector<double>& p, int) { return p[0]; }));
       const std::string a = j.a.component + "." + j.a.port;
       const std::string b = j.b.component + "." + j.b.port;
       const std::string name = j.name;
-      cause.edit = [a, b, name](const std::vector<double>& p, int) {
+      cause.edit = [a, b, name, apart](const std::vector<double>& p, int) {
         SystemEdit e;
         if (!(p[0] > 0.0)) return e;
         std::vector<double> k(36, 0.0);
         for (int r = 3; r < 6; ++r) k[r * 6 + r] = 1.0 / p[0];
-        e.joint_types[name] = "spherical";
-        e.joints.push_back({name + "_rotational_stiffness", "bushing", a, b, k});
+        if (apart) {
+          for (int r = 0; r < 3; ++r) k[r * 6 + r] = 1e11;
+          e.joints_to_bushings[name] = k;
+        } else {
+          e.joint_types[name] = "spherical";
+          e.joints.push_back({name + "_rotational_stiffness", "bushing", a, b, k});
+        }
         return e;
       };
       out.push_back(std::move(cause));
@@ -586,6 +594,16 @@ void write_extended_system(const system::SystemSpec& spec, const std::vector<Sys
     for (const auto& [p, v] : e.parameters) {
       ssv << "    <ssv:Parameter name=\"" << p << "\"><ssv:Real value=\"" << number(v)
           << "\"/></ssv:Parameter>\n";
+    }
+    for (const auto& [joint, k] : e.joints_to_bushings) {
+      for (auto c : mechanics.children()) {
+        if (local_name(c.name()) == "Joint" && joint == c.attribute("name").value()) {
+          c.attribute("type").set_value("bushing");
+          std::string m;
+          for (double v : k) m += (m.empty() ? "" : " ") + number(v);
+          c.append_child((mech + "Stiffness").c_str()).append_attribute("matrix") = m.c_str();
+        }
+      }
     }
     for (const auto& [joint, type] : e.joint_types) {
       for (auto c : mechanics.children()) {

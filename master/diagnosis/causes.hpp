@@ -40,6 +40,8 @@ struct SystemEdit {
   std::vector<std::pair<std::string, double>> parameters;  // "component.variable" = value
   std::map<std::string, double> probe_gains;               // probe -> gain
   std::map<std::string, std::string> joint_types;          // joint -> its new type
+  // joint -> the bushing it becomes: 36 numbers, row-major, [translation; rotation]
+  std::map<std::string, std::vector<double>> joints_to_bushings;
 };
 
 struct Cause {

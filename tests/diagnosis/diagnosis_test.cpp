@@ -183,6 +183,11 @@ TEST(Causes, ReducedJointRotationalStiffnessMatchesTheExtendedSystem) {
 // A fixed joint that is not rigid: a compliance c (rad/(N m)) in its three rotations, against
 // the joint made spherical with a bushing of 1/c beside it. First order in c; at an engine
 // bolt, the fit's bound 2e-5 (5e4 N m/rad).
+// A weld of the plate to a rail, its ports 31.5 mm apart: the joint becomes a bushing (1/c in
+// rotation, 1e11 N/m in translation).
+TEST(Causes, ReducedWeldComplianceMatchesTheExtendedSystem) {
+  expect_same_modes("joint_rotational_stiffness", "weld_L3", {5e-6}, 1e-3);
+}
 TEST(Causes, ReducedBoltComplianceMatchesTheExtendedSystem) {
   expect_same_modes("joint_rotational_stiffness", "engine_plate_bolt_FR", {2e-5}, 1e-3);
 }
