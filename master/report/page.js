@@ -541,8 +541,11 @@
       if (d.error_after !== undefined) summary.push(['error after', value(d.error_after)]);
       if (d.gain !== undefined) summary.push(['gain', value(d.gain)]);
       if (d.cause) {
-        summary.push(['cause', (d.cause.kind || '') + (d.cause.location ? ' at ' + d.cause.location : '')]);
-        for (const [k, v] of Object.entries(d.cause.parameters || {})) summary.push(['  ' + k, value(v)]);
+        // Two causes chosen together: `causes` lists both, `cause` is the first.
+        for (const c of Array.isArray(d.causes) && d.causes.length ? d.causes : [d.cause]) {
+          summary.push(['cause', (c.kind || '') + (c.location ? ' at ' + c.location : '')]);
+          for (const [k, v] of Object.entries(c.parameters || {})) summary.push(['  ' + k, value(v)]);
+        }
       } else if (d.cause === null) summary.push(['cause', 'none named']);
       if (summary.length) table(card, ['', 'value'], summary, ['text', 'text']);
       if (d.discrepancies && d.discrepancies.length) {
