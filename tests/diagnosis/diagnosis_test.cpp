@@ -254,6 +254,13 @@ nlohmann::json run_case(const std::string& effect, double noise, unsigned seed) 
   return j;
 }
 
+// A control: no significant discrepancy and no cause; its scratch folder removed.
+void expect_no_discrepancy(const nlohmann::json& j) {
+  EXPECT_FALSE(j["significant"].get<bool>());
+  EXPECT_TRUE(j["cause"].is_null());
+  fs::remove_all(j["_dir"].get<std::string>());
+}
+
 void expect_found(unsigned seed, double noise) {
   const Effect e = draw(seed);
   SCOPED_TRACE("seed " + std::to_string(seed) + ", effect " + e.text());
@@ -275,9 +282,7 @@ void expect_found(unsigned seed, double noise) {
 
 TEST(Diagnose, ControlWithoutEffectGivesNoSignificantDiscrepancy) {
   const nlohmann::json j = run_case("none", 0.02, 7);
-  EXPECT_FALSE(j["significant"].get<bool>());
-  EXPECT_TRUE(j["cause"].is_null());
-  fs::remove_all(j["_dir"].get<std::string>());
+  expect_no_discrepancy(j);
 }
 
 // The correlation of diagnosis.json (docs/diagnosis.md, "Correlation") on the main job's case
@@ -383,9 +388,7 @@ TEST(Diagnose, BlindAnyKindSeed24HigherNoise) { expect_any_found(24, 0.02); }
 // damping "explained" the noise floor's bias at the anti-resonances).
 TEST(Diagnose, ControlSeed13HigherNoise) {
   const nlohmann::json j = run_case("none", 0.02, 13);
-  EXPECT_FALSE(j["significant"].get<bool>());
-  EXPECT_TRUE(j["cause"].is_null());
-  fs::remove_all(j["_dir"].get<std::string>());
+  expect_no_discrepancy(j);
 }
 
 // Two excitation levels (10 and 40 N), the tires 10 % stiffer at the low one and 15 % softer at
@@ -501,9 +504,7 @@ TEST(DiagnoseModalTable, TireStiffnessIsFoundUpToItsMirrorImage) {
 
 TEST(DiagnoseModalTable, ControlWithoutEffectGivesNoSignificantDiscrepancy) {
   const nlohmann::json j = run_table_case("none", 7);
-  EXPECT_FALSE(j["significant"].get<bool>());
-  EXPECT_TRUE(j["cause"].is_null());
-  fs::remove_all(j["_dir"].get<std::string>());
+  expect_no_discrepancy(j);
 }
 
 // The paper's EXP column against the bundled vehicle: the baseline's frequencies are those of
