@@ -261,10 +261,10 @@ void expect_no_discrepancy(const nlohmann::json& j) {
   fs::remove_all(j["_dir"].get<std::string>());
 }
 
-void expect_found(unsigned seed, double noise) {
-  const Effect e = draw(seed);
-  SCOPED_TRACE("seed " + std::to_string(seed) + ", effect " + e.text());
-  const nlohmann::json j = run_case(e.text(), noise, seed);
+// The diagnosis of a blind case against its effect: kind, location, size within 25 %, gain of at
+// least 0.7, an extended system that `modes` reads as it is; for "none", no discrepancy.
+void expect_diagnosed(const nlohmann::json& j, const Effect& e) {
+  if (e.kind == "none") return expect_no_discrepancy(j);
   ASSERT_TRUE(j["significant"].get<bool>());
   ASSERT_TRUE(j["cause"].is_object());
   EXPECT_EQ(j["cause"]["kind"], e.kind);
@@ -275,9 +275,14 @@ void expect_found(unsigned seed, double noise) {
   // The size of the effect: the change from the baseline, within 25 %.
   EXPECT_NEAR(fitted - base, truth - base, 0.25 * std::abs(truth - base));
   EXPECT_GE(j["gain"].get<double>(), 0.7);
-  // The extended system is one `modes` reads as it is.
   EXPECT_NO_THROW(system::read_ssd(fs::path(j["_dir"].get<std::string>()) / "diagnosis" / "extended.ssd"));
   fs::remove_all(j["_dir"].get<std::string>());
+}
+
+void expect_found(unsigned seed, double noise) {
+  const Effect e = draw(seed);
+  SCOPED_TRACE("seed " + std::to_string(seed) + ", effect " + e.text());
+  expect_diagnosed(run_case(e.text(), noise, seed), e);
 }
 
 TEST(Diagnose, ControlWithoutEffectGivesNoSignificantDiscrepancy) {
@@ -357,26 +362,11 @@ Effect draw_any(unsigned seed) {
 }
 
 void expect_any_found(unsigned seed, double noise) {
-  Effect e = draw_any(seed);
+  const Effect e = draw_any(seed);
   // The shaker's armature has two values: its mass drawn, its suspension 15 kN/m.
   const std::string text = e.kind == "none" ? "none" : e.kind == "shaker_armature" ? e.text() + ":15000" : e.text();
   SCOPED_TRACE("seed " + std::to_string(seed) + ", effect " + text);
-  const nlohmann::json j = run_case(text, noise, seed);
-  if (e.kind == "none") {
-    EXPECT_FALSE(j["significant"].get<bool>());
-    EXPECT_TRUE(j["cause"].is_null());
-  } else {
-    ASSERT_TRUE(j["significant"].get<bool>());
-    ASSERT_TRUE(j["cause"].is_object());
-    EXPECT_EQ(j["cause"]["kind"], e.kind);
-    EXPECT_EQ(j["cause"]["location"], e.location);
-    const double fitted = j["cause"]["parameters"].begin().value().get<double>();
-    const double base = j["cause"]["baseline"].begin().value().get<double>();
-    const double truth = e.relative ? e.value * base : e.value;
-    EXPECT_NEAR(fitted - base, truth - base, 0.25 * std::abs(truth - base));
-    EXPECT_GE(j["gain"].get<double>(), 0.7);
-  }
-  fs::remove_all(j["_dir"].get<std::string>());
+  expect_diagnosed(run_case(text, noise, seed), e);
 }
 
 TEST(Diagnose, BlindAnyKindSeed21LowNoise) { expect_any_found(21, 0.01); }
