@@ -297,15 +297,17 @@ int modes(const ModesOptions& o) {
     dense_options.fmax_hz = o.fmax_hz;
     const auto dense = coupling::dense_modes(s.descriptor, dense_options);
     const double dense_s = since(t);
-    double worst_rel = 0.0;
+    double worst_rel = 0.0, worst_damping = 0.0;
     int compared = 0;
     for (const auto& m : s.modes) {
       if (m.mode.rigid) continue;
-      double best = 1e300;
+      double best = 1e300, damping = 0.0;
       for (const auto& dm : dense) {
-        if (!dm.rigid) best = std::min(best, std::abs(dm.natural_frequency_hz - m.mode.natural_frequency_hz));
+        const double d = std::abs(dm.natural_frequency_hz - m.mode.natural_frequency_hz);
+        if (!dm.rigid && d < best) best = d, damping = std::abs(dm.damping_ratio - m.mode.damping_ratio);
       }
       worst_rel = std::max(worst_rel, best / m.mode.natural_frequency_hz);
+      worst_damping = std::max(worst_damping, damping);
       ++compared;
     }
     int dense_in_band = 0;
@@ -318,8 +320,10 @@ int modes(const ModesOptions& o) {
     }
     report << "\nDense check (" << fmt("%.2f", dense_s) << " s): " << dense_in_band << " elastic modes in the band "
            << "(sparse: " << sparse_in_band << "), largest relative frequency difference "
-           << fmt("%.2e", worst_rel) << " over " << compared << " modes\n";
+           << fmt("%.2e", worst_rel) << " over " << compared << " modes, largest damping-ratio difference "
+           << fmt("%.2e", worst_damping) << "\n";
     j["dense_check"] = {{"seconds", dense_s}, {"max_relative_difference", worst_rel},
+                        {"max_damping_ratio_difference", worst_damping},
                         {"dense_modes_in_band", dense_in_band}, {"sparse_modes_in_band", sparse_in_band}};
   }
   if (!o.compare.empty()) {

@@ -67,13 +67,14 @@ SparseMatrix block_diagonal(const std::vector<SparseMatrix>& blocks, int rows, i
   return m;
 }
 
-// Appends v(r, c) for the rows [r_first, r_first + rows) of the pattern p where it is set, at
-// (r_to + r - r_first, c_to + c): one subsystem's block placed in the assembly's matrix.
-void add_entries(Triplets& t, const BoolMatrix& p, const Eigen::MatrixXd& v, int r_first, int rows,
-                 int r_to, int c_to) {
-  for (Eigen::Index c = 0; c < p.cols(); ++c) {
-    for (int r = r_first; r < r_first + rows; ++r) {
-      if (p(r, c)) t.emplace_back(r_to + r - r_first, c_to + static_cast<int>(c), v(r, c));
+// Appends the entries of v in the rows [r_first, r_first + rows), at (r_to + r - r_first, c_to + c):
+// one subsystem's block placed in the assembly's matrix (v holds its declared pattern,
+// LocalJacobian).
+void add_entries(Triplets& t, const SparseMatrix& v, int r_first, int rows, int r_to, int c_to) {
+  for (int c = 0; c < v.outerSize(); ++c) {
+    for (SparseMatrix::InnerIterator it(v, c); it; ++it) {
+      const int r = static_cast<int>(it.row());
+      if (r >= r_first && r < r_first + rows) t.emplace_back(r_to + r - r_first, c_to + c, it.value());
     }
   }
 }
@@ -272,18 +273,30 @@ Assembly::Assembly(std::vector<std::unique_ptr<Subsystem>> subsystems,
   apply(Eigen::VectorXd::Zero(ny));
   g_ = g_all;
   const AssemblyBlocks start = blocks();
-  const Eigen::MatrixXd d_all = Eigen::MatrixXd(g_all * start.cp);
-  Eigen::MatrixXd basis(n_, 0);
+  // Only the states some joint row depends on (the port nodes' states of the structures) take
+  // part: the other columns of D are zero and change no norm.
+  const SparseMatrix d_sparse = g_all * start.cp;
+  std::vector<int> used_column;
+  for (int c = 0; c < d_sparse.outerSize(); ++c) {
+    if (d_sparse.col(c).nonZeros() > 0) used_column.push_back(c);
+  }
+  Eigen::MatrixXd d_all = Eigen::MatrixXd::Zero(rows, static_cast<Eigen::Index>(used_column.size()));
+  for (std::size_t k = 0; k < used_column.size(); ++k) {
+    for (SparseMatrix::InnerIterator it(d_sparse, used_column[k]); it; ++it) {
+      d_all(it.row(), static_cast<Eigen::Index>(k)) = it.value();
+    }
+  }
+  Eigen::MatrixXd basis(d_all.cols(), std::min<Eigen::Index>(rows, d_all.cols()));
+  Eigen::Index kept_rows = 0;
   std::vector<int> keep;
   for (int r = 0; r < rows; ++r) {
     Eigen::VectorXd v = d_all.row(r).transpose();
     const double norm0 = v.norm();
     for (int pass = 0; pass < 2; ++pass) {
-      if (basis.cols() > 0) v -= basis * (basis.transpose() * v);
+      if (kept_rows > 0) v -= basis.leftCols(kept_rows) * (basis.leftCols(kept_rows).transpose() * v);
     }
     if (norm0 > 0.0 && v.norm() > 1e-9 * norm0) {
-      basis.conservativeResize(Eigen::NoChange, basis.cols() + 1);
-      basis.col(basis.cols() - 1) = v / v.norm();
+      basis.col(kept_rows++) = v / v.norm();
       keep.push_back(r);
       row_names_.push_back(all_names[r]);
     } else {
@@ -303,9 +316,9 @@ Assembly::Assembly(std::vector<std::unique_ptr<Subsystem>> subsystems,
   pattern_.w = pattern_.bw * SparseMatrix(g_abs.transpose());
   pattern_.dp = g_abs * pattern_.cp;
   pattern_.dv = g_abs * pattern_.cv;
-  const AssemblyBlocks b0 = blocks();
+  // D of the kept rows at the same point: no second evaluation of the subsystems' Jacobians.
   projector_d_.resize(2 * num_multipliers(), n_);
-  projector_d_ << Eigen::MatrixXd(b0.dp), Eigen::MatrixXd(b0.dv);
+  projector_d_ << Eigen::MatrixXd(g_ * start.cp), Eigen::MatrixXd(g_ * start.cv);
 }
 
 Subsystem& Assembly::subsystem(const std::string& name) const {
@@ -393,13 +406,12 @@ AssemblyBlocks Assembly::blocks() {
   int x0 = 0, y0 = 0;
   for (const auto& s : subsystems_) {
     const LocalJacobian j = s->jacobian();
-    const LocalPattern& lp = s->pattern();
     const int nx = s->num_states(), np = static_cast<int>(s->ports().size());
-    add_entries(ta, lp.dfdx, j.dfdx, 0, nx, x0, x0);
-    add_entries(tbw, lp.dfdw, j.dfdw, 0, nx, x0, y0);
+    add_entries(ta, j.dfdx, 0, nx, x0, x0);
+    add_entries(tbw, j.dfdw, 0, nx, x0, y0);
     for (int k = 0; k < np; ++k) {  // output rows per port: motion(6) then velocity(6)
-      add_entries(tcp, lp.dydx, j.dydx, 12 * k, 6, y0 + 6 * k, x0);
-      add_entries(tcv, lp.dydx, j.dydx, 12 * k + 6, 6, y0 + 6 * k, x0);
+      add_entries(tcp, j.dydx, 12 * k, 6, y0 + 6 * k, x0);
+      add_entries(tcv, j.dydx, 12 * k + 6, 6, y0 + 6 * k, x0);
     }
     x0 += nx;
     y0 += 6 * np;

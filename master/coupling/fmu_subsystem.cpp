@@ -240,11 +240,7 @@ LocalJacobian FmuSubsystem::jacobian() {
   // group, seed 1 on each of its knowns; each column takes the entries of its own rows (no other
   // column of the group has a non-zero there). Entries outside the declared pattern stay zero.
   const int nx = num_states(), np = static_cast<int>(ports_.size());
-  LocalJacobian b;
-  b.dfdx.setZero(nx, nx);
-  b.dfdw.setZero(nx, 6 * np);
-  b.dydx.setZero(12 * np, nx);
-  b.dydw.setZero(12 * np, 6 * np);
+  std::vector<Eigen::Triplet<double>> fx, fw, yx, yw;
   std::vector<fmi2ValueReference> known;
   std::vector<double> seed;
   for (const auto& group : column_groups_) {
@@ -255,20 +251,19 @@ LocalJacobian FmuSubsystem::jacobian() {
     for (int c : group) {
       for (int r : column_rows_[c]) {
         if (c < nx) {
-          if (r < nx)
-            b.dfdx(r, c) = d[r];
-          else
-            b.dydx(r - nx, c) = d[r];
+          (r < nx ? fx : yx).emplace_back(r < nx ? r : r - nx, c, d[r]);
         } else {
-          if (r < nx)
-            b.dfdw(r, c - nx) = d[r];
-          else
-            b.dydw(r - nx, c - nx) = d[r];
+          (r < nx ? fw : yw).emplace_back(r < nx ? r : r - nx, c - nx, d[r]);
         }
       }
     }
   }
-  return b;
+  const auto block = [](const std::vector<Eigen::Triplet<double>>& t, int rows, int cols) {
+    Eigen::SparseMatrix<double> m(rows, cols);
+    m.setFromTriplets(t.begin(), t.end());
+    return m;
+  };
+  return {block(fx, nx, nx), block(fw, nx, 6 * np), block(yx, 12 * np, nx), block(yw, 12 * np, 6 * np)};
 }
 
 void FmuSubsystem::cs_initialize(double t0, const Eigen::VectorXd& x0) {

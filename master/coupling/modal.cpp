@@ -1,6 +1,7 @@
 #include "master/coupling/modal.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/KLUSupport>
 #include <Eigen/SparseLU>
 #include <Spectra/GenEigsSolver.h>
 
@@ -49,8 +50,11 @@ Scaled equilibrate(const SparseMatrix& m, int passes = 8) {
   return s;
 }
 
-// y = (A - sigma E)^-1 E x: the shift-invert operator of the pencil, for Spectra. The LU is of
-// the equilibrated matrix, with one step of iterative refinement per solve.
+// y = (A - sigma E)^-1 E x: the shift-invert operator of the pencil, for Spectra. The LU is KLU's
+// (SuiteSparse; Eigen's SparseLU took twice as long per solve) of the equilibrated matrix, with
+// one step of iterative refinement per solve: without it the MTR 122's frequencies move by 1.6e-5
+// and damping ratios by 3e-4 against the dense solver; with one, 3e-8 and 7e-7 (two: 1e-8 and
+// 1.4e-6, the dense solver's own rounding; docs/modes.md).
 class ShiftInvertOperator {
  public:
   using Scalar = double;
@@ -61,8 +65,8 @@ class ShiftInvertOperator {
     lu_.analyzePattern(scaled_.m);
     lu_.factorize(scaled_.m);
     if (lu_.info() != Eigen::Success) {
-      throw std::runtime_error("modes: the sparse LU of A - sigma E failed (" + lu_.lastErrorMessage() +
-                               "); the linearized system is singular at the shift");
+      throw std::runtime_error("modes: the sparse LU of A - sigma E failed (KLU: singular "
+                               "or out of memory); the linearized system is singular at the shift");
     }
   }
   Eigen::Index rows() const { return e_.rows(); }
@@ -72,11 +76,8 @@ class ShiftInvertOperator {
     const Eigen::VectorXd& dr = scaled_.dr;
     const Eigen::VectorXd& dc = scaled_.dc;
     Eigen::VectorXd y = dc.cwiseProduct(lu_.solve(dr.cwiseProduct(b)));
-    for (int refine = 0; refine < 2; ++refine) {
-      const Eigen::VectorXd r = b - k_ * y;
-      y += dc.cwiseProduct(lu_.solve(dr.cwiseProduct(r)));
-    }
-    return y;
+    const Eigen::VectorXd r = b - k_ * y;
+    return y + dc.cwiseProduct(lu_.solve(dr.cwiseProduct(r)));
   }
   void perform_op(const double* x_in, double* y_out) const {
     Eigen::Map<const Eigen::VectorXd> x(x_in, e_.cols());
@@ -89,7 +90,7 @@ class ShiftInvertOperator {
   const SparseMatrix& e_;
   SparseMatrix k_;
   Scaled scaled_;
-  Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu_;
+  Eigen::KLU<SparseMatrix> lu_;
 };
 
 // P T P with T the shift-invert operator and P = I - Q Q^T (Q orthonormal): T deflated of an

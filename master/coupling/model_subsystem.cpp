@@ -148,20 +148,29 @@ LocalJacobian ModelSubsystem::jacobian() {
   const int nx = num_states();
   const int np = static_cast<int>(ports_.size());
   const Eigen::MatrixXd j(model_->jacobian(t_, x_, u_));
-  LocalJacobian b;
-  b.dfdx = j.topLeftCorner(nx, nx);
-  b.dfdw.resize(nx, 6 * np);
-  b.dydx.resize(12 * np, nx);
-  b.dydw.resize(12 * np, 6 * np);
+  Eigen::MatrixXd dfdw(nx, 6 * np), dydx(12 * np, nx), dydw(12 * np, 6 * np);
   for (int k = 0; k < np; ++k) {
-    b.dfdw.middleCols(6 * k, 6) = j.block(0, nx + input_offset_[k], nx, 6);
-    b.dydx.middleRows(12 * k, 12) = j.block(nx + output_offset_[k], 0, 12, nx);
+    dfdw.middleCols(6 * k, 6) = j.block(0, nx + input_offset_[k], nx, 6);
+    dydx.middleRows(12 * k, 12) = j.block(nx + output_offset_[k], 0, 12, nx);
     for (int l = 0; l < np; ++l) {
-      b.dydw.block(12 * k, 6 * l, 12, 6) =
-          j.block(nx + output_offset_[k], nx + input_offset_[l], 12, 6);
+      dydw.block(12 * k, 6 * l, 12, 6) = j.block(nx + output_offset_[k], nx + input_offset_[l], 12, 6);
     }
   }
-  return b;
+  // The declared pattern's entries, zeros included (LocalJacobian).
+  const auto on_pattern = [](const BoolMatrix& p, const Eigen::MatrixXd& v) {
+    std::vector<Eigen::Triplet<double>> t;
+    for (Eigen::Index c = 0; c < p.cols(); ++c) {
+      for (Eigen::Index r = 0; r < p.rows(); ++r) {
+        if (p(r, c)) t.emplace_back(static_cast<int>(r), static_cast<int>(c), v(r, c));
+      }
+    }
+    Eigen::SparseMatrix<double> m(p.rows(), p.cols());
+    m.setFromTriplets(t.begin(), t.end());
+    return m;
+  };
+  const LocalPattern& lp = pattern();
+  return {on_pattern(lp.dfdx, j.topLeftCorner(nx, nx)), on_pattern(lp.dfdw, dfdw), on_pattern(lp.dydx, dydx),
+          on_pattern(lp.dydw, dydw)};
 }
 
 void ModelSubsystem::cs_initialize(double t0, const Eigen::VectorXd& x0) {

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/SparseCore>
 #include <string>
 #include <vector>
 
@@ -32,12 +33,15 @@ struct PortInfo {
 
 // Jacobian blocks of x' = f(x, w), y = g(x, w) at the current point, with w the stacked port
 // wrenches (6 per port, port order) and y the stacked port outputs (12 per port: motion(6) then
-// velocity(6)).
+// velocity(6)). Sparse, with an entry at every position of the declared pattern (LocalPattern)
+// and none elsewhere: a structure's blocks are mostly zeros (a 48-element lumped longeron's
+// d x'/d x is 588 x 588 with 3 % set), and dense blocks zeroed and filled at every Newton step
+// were a fifth of `modes` on the MTR 122 (docs/benchmarks.md).
 struct LocalJacobian {
-  Eigen::MatrixXd dfdx;  // n x n
-  Eigen::MatrixXd dfdw;  // n x 6P
-  Eigen::MatrixXd dydx;  // 12P x n
-  Eigen::MatrixXd dydw;  // 12P x 6P
+  Eigen::SparseMatrix<double> dfdx;  // n x n
+  Eigen::SparseMatrix<double> dfdw;  // n x 6P
+  Eigen::SparseMatrix<double> dydx;  // 12P x n
+  Eigen::SparseMatrix<double> dydw;  // 12P x 6P
 };
 
 // Structural pattern of the same blocks (true where an entry may be non-zero for some state):

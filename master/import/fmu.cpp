@@ -161,15 +161,10 @@ Fmu::Fmu(const std::filesystem::path& archive) : archive_(archive), dir_("mowers
   if (!std::filesystem::exists(md)) {
     throw ImportError("FMU '" + archive.string() + "' has no modelDescription.xml");
   }
-  try {
-    description_ = read_model_description(md);
-  } catch (const ImportError& e) {
-    // Name the archive, keep the line: "<archive>:modelDescription.xml:<line>: ..."
-    std::string what = e.what();
-    const std::string prefix = md.string();
-    if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
-    throw ImportError(archive.string() + ": modelDescription.xml" + what);
-  }
+  // Parsed once per archive version: the SSD reader has usually read it already
+  // (archive_model_description); errors name the archive and the line, "<archive>:
+  // modelDescription.xml:<line>: ...".
+  description_ = *archive_model_description(archive);
   const std::string id = !description_.cs_identifier.empty() ? description_.cs_identifier
                                                              : description_.me_identifier;
   const std::filesystem::path so = dir_.path() / "binaries" / "linux64" / (id + ".so");

@@ -54,10 +54,10 @@ void expect_grouped_equals_per_column(const std::string& ssd) {
     set_point(grouped);
     set_point(per_column);
     const LocalJacobian g = grouped.jacobian(), r = per_column.jacobian();
-    EXPECT_LE(relative_difference(g.dfdx, r.dfdx), kRelativeTolerance);
-    EXPECT_LE(relative_difference(g.dfdw, r.dfdw), kRelativeTolerance);
-    EXPECT_LE(relative_difference(g.dydx, r.dydx), kRelativeTolerance);
-    EXPECT_LE(relative_difference(g.dydw, r.dydw), kRelativeTolerance);
+    EXPECT_LE(relative_difference(Eigen::MatrixXd(g.dfdx), Eigen::MatrixXd(r.dfdx)), kRelativeTolerance);
+    EXPECT_LE(relative_difference(Eigen::MatrixXd(g.dfdw), Eigen::MatrixXd(r.dfdw)), kRelativeTolerance);
+    EXPECT_LE(relative_difference(Eigen::MatrixXd(g.dydx), Eigen::MatrixXd(r.dydx)), kRelativeTolerance);
+    EXPECT_LE(relative_difference(Eigen::MatrixXd(g.dydw), Eigen::MatrixXd(r.dydw)), kRelativeTolerance);
     EXPECT_LE(grouped.num_jacobian_calls(), per_column.num_jacobian_calls());
     std::printf("  %s: %d directional-derivative calls per Jacobian (%d without groups)\n",
                 c.name.c_str(), grouped.num_jacobian_calls(), per_column.num_jacobian_calls());
