@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <cmath>
 #include <Eigen/Eigenvalues>
 #include <limits>
 #include <numbers>
@@ -342,9 +343,17 @@ bool LinearStructureModel::advance_exact(double h, const Eigen::VectorXd& u,
       modal_cutoff_hz_ > 0.0 ? 2.0 * std::numbers::pi * modal_cutoff_hz_ : std::numbers::pi / h;
   Eigen::VectorXd eta1(n), eta_dot1(n);
   for (int i = 0; i < n; ++i) {
-    if (omega2_[i] > w_cut * w_cut) {  // quasi-static (see the header)
-      eta1[i] = (p[i] + dp[i] * h) / omega2_[i];
-      eta_dot1[i] = dp[i] / omega2_[i];
+    if (omega2_[i] > w_cut * w_cut) {  // inertia-free (see the header)
+      // c eta' + w^2 eta = p + p' s, exact over the step: eta follows the load with the lag
+      // tau = c / w^2 (beta for stiffness-proportional damping, whatever the mode), and a start
+      // off that response decays as exp(-s / tau). Dropping c here took the damping of every
+      // mode above the cut-off out of the coupled response: the co-simulated sweep of the MTR
+      // 122 had its frame modes 3 to 5 dB sharper than the strong coupling's (docs/coupling.md).
+      const double tau = modal_c_[i] > 0.0 ? modal_c_[i] / omega2_[i] : 0.0;
+      const double start = (p[i] - dp[i] * tau) / omega2_[i];  // the lagging response at s = 0
+      const double decay = tau > 0.0 ? std::exp(-h / tau) : 0.0;
+      eta1[i] = start + dp[i] * h / omega2_[i] + (eta[i] - start) * decay;
+      eta_dot1[i] = dp[i] / omega2_[i] - (tau > 0.0 ? (eta[i] - start) * decay / tau : 0.0);
       continue;
     }
     const Eigen::Matrix4d& e = cached_exp_[i];

@@ -39,8 +39,11 @@ class LinearStructureModel : public Model {
   // with the load varying linearly over the step, is advanced with the exponential of its
   // 4 x 4 augmented matrix [q, q', p, p'].
   // Modes above the cutoff (modal_cutoff_hz, or when it is 0 the Nyquist frequency 1/(2h) of
-  // the step) cannot be seen at the step's ends; they take their quasi-static response instead,
-  // q_i = p_i(t + h) / w_i^2, q_i' = p'_i / w_i^2, as an L-stable integrator would give them.
+  // the step) cannot be seen at the step's ends; they drop their inertia instead and follow
+  // c_i q_i' + w_i^2 q_i = p_i + p'_i s exactly (q_i = p_i(t + h) / w_i^2 when c_i = 0), as an
+  // L-stable integrator would give them; their damping stays (a stiffness-proportional c_i
+  // delays the response by beta in every mode, and these modes carry much of a structure's
+  // compliance at its ports).
   // Without this they alias: a mode with w_i h = 2 pi k returns to its start at every step end
   // and its compliance vanishes from a coupled co-simulation (docs/coupling.md).
   bool advance_exact(double h, const Eigen::VectorXd& u, const Eigen::VectorXd& du,

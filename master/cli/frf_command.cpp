@@ -132,6 +132,21 @@ Complex from_mobility(Complex mobility, double f, analysis::FrfQuantity q) {
   return mobility;
 }
 
+std::string fmt_seconds(double s) {
+  std::ostringstream w;
+  w << s << " s";
+  return w.str();
+}
+
+// Co-simulation macro steps per output sample: --macro-step as a divisor of --step, or by
+// default the fewest giving at least 40 macro steps per period of f_max (measured on the MTR
+// 122: the frame modes near 47 Hz come out 14 degrees off the analytic FRF at 1 ms, 4.4 at
+// 0.5 ms; docs/frf.md).
+int macro_steps_per_sample(const FrfOptions& o) {
+  if (o.macro_step > 0.0) return std::max(1, static_cast<int>(std::lround(o.step / o.macro_step)));
+  return std::max(1, static_cast<int>(std::ceil(40.0 * o.fmax_hz * o.step - 1e-9)));
+}
+
 // One time-domain run of the assembly from the equilibrium x0 with the Shaker's signal, then H1.
 FrfResult sweep_frf(const FrfOptions& o, coupling::Assembly& a, const ShakerAt& shaker,
                     const Eigen::VectorXd& x0, const Eigen::VectorXd& lambda0,
@@ -168,13 +183,14 @@ FrfResult sweep_frf(const FrfOptions& o, coupling::Assembly& a, const ShakerAt& 
       record(sc.sample(named));
     }
   } else {
+    const int substeps = macro_steps_per_sample(o);
     coupling::CoSimulationOptions co;
-    co.step = o.step;
+    co.step = o.step / substeps;
     coupling::CoSimulation cs(a, co);
     cs.initialize(0.0, x0, lambda0);
     record(cs.sample(named));
     for (long k = 1; k < samples; ++k) {
-      cs.step();
+      for (int j = 0; j < substeps; ++j) cs.step();
       record(cs.sample(named));
     }
   }
@@ -208,7 +224,9 @@ FrfResult sweep_frf(const FrfOptions& o, coupling::Assembly& a, const ShakerAt& 
     throw std::runtime_error(s.str());
   }
   std::ostringstream w;
-  w << "sweep (" << o.coupling << " coupling, " << shaker.name << "." << o.reference << ", " << stop
+  w << "sweep (" << o.coupling << " coupling"
+    << (o.coupling == "cosim" ? ", macro step " + fmt_seconds(o.step / macro_steps_per_sample(o)) : std::string())
+    << ", " << shaker.name << "." << o.reference << ", " << stop
     << " s at " << fs << " Hz and " << pre * o.step << " s pre-trigger, H1 over " << e.averages
     << " Hann blocks of " << o.block_length << ")";
   r.method_words = w.str();
@@ -287,6 +305,14 @@ int run_frf(const FrfOptions& o) {
   }
   if (sweep && (!(o.step > 0.0) || !std::isfinite(o.step))) {
     throw UsageError("--step must be positive, got " + std::to_string(o.step) + " s");
+  }
+  if (sweep && (o.macro_step < 0.0 || !std::isfinite(o.macro_step) ||
+                (o.macro_step > 0.0 && std::abs(o.step / o.macro_step - std::round(o.step / o.macro_step)) > 1e-6 * o.step / o.macro_step) ||
+                o.macro_step > o.step)) {
+    std::ostringstream s;
+    s << "--macro-step " << o.macro_step << " s must divide --step " << o.step
+      << " s into a whole number of co-simulation steps (or be 0: automatic)";
+    throw UsageError(s.str());
   }
   if (sweep && (o.block_length < 8 || !(o.overlap >= 0.0 && o.overlap < 1.0))) {
     std::ostringstream s;
@@ -481,7 +507,9 @@ void add_frf_command(CLI::App& app, FrfOptions& options, CLI::App*& cmd) {
   cmd->add_option("--coupling", o->coupling, "sweep: strong (IDA + KLU) or cosim")
       ->check(CLI::IsMember({"strong", "cosim"}))
       ->capture_default_str();
-  cmd->add_option("--step", o->step, "sweep: sampling interval (co-simulation macro step), s")
+  cmd->add_option("--step", o->step, "sweep: sampling interval, s")->capture_default_str();
+  cmd->add_option("--macro-step", o->macro_step,
+                  "sweep, cosim: macro step, a divisor of --step; 0: at least 40 per period of fmax")
       ->capture_default_str();
   cmd->add_option("--block-length", o->block_length,
                   "sweep: samples per H1 block (lines every 1 / (block-length step) Hz)")

@@ -22,7 +22,11 @@ struct FrfOptions {
   std::filesystem::path out = "out/frf";
   // --- sweep only (docs/frf.md, "The sweep method") ---
   std::string coupling = "strong";  // strong | cosim
-  double step = 1e-3;               // s: sampling interval (and the co-simulation's macro step)
+  double step = 1e-3;               // s: sampling interval
+  // s: the co-simulation's macro step, step / k for an integer k; 0: the largest with at least
+  // 40 macro steps per period of f_max (the ramp interface's error is second order in w h:
+  // docs/frf.md, "The sweep on the MTR 122").
+  double macro_step = 0.0;
   int block_length = 8000;          // samples per H1 block: lines every 1 / (block_length step)
   double overlap = 0.75;            // fraction shared by consecutive blocks
   // force: the Shaker's force cell (the structure's FRF); drive_force: its coil force (the FRF

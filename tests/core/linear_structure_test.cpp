@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <complex>
+#include <numbers>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "components/core/linear_structure.hpp"
@@ -102,16 +104,19 @@ TEST(LinearStructureModel, ExactStepWithLinearlyVaryingLoadEqualsMatrixExponenti
   }
 }
 
-// Modes above the cutoff take their quasi-static response. With every mode above it, one step
-// from any state must land on the static solution of the load at the step's end, q = K^-1 T^T
-// (u + du h), with v = K^-1 T^T du (the chain has no nodes, so no gravity): a dense solve,
-// independent of the modal code.
-TEST(LinearStructureModel, ModesAboveTheCutoffTakeTheirQuasiStaticResponse) {
+// Modes above the cutoff drop their inertia and keep their damping. With every mode above it,
+// one step long against the modes' lag (c_i / w_i^2 <= 2.2 ms here) from any state must land
+// on the steady response of C q' + K q = f to the ramp f(t) = T^T (u + du t) at the step's end:
+// q = K^-1 (f(h) - C K^-1 T^T du), v = K^-1 T^T du (the chain has no nodes, so no gravity): dense
+// solves, independent of the modal code. The damping term is 0.7 % of q here; without it the
+// co-simulated frame modes of the MTR 122 lost most of their damping (docs/coupling.md).
+TEST(LinearStructureModel, ModesAboveTheCutoffLoseTheirInertiaButKeepTheirDamping) {
   Chain chain(0.5, 2e-4, true);
   VariableTable t;
   chain.declare(t);
   chain.setup({});
   const Eigen::MatrixXd k = Eigen::MatrixXd(chain.structure().stiffness);
+  const Eigen::MatrixXd c = Eigen::MatrixXd(chain.structure().damping);
   Eigen::VectorXd x(6);
   x << 1e-3, -2e-3, 5e-4, 0.01, 0.0, -0.02;
   Eigen::VectorXd u = Eigen::VectorXd::Zero(6), du = Eigen::VectorXd::Zero(6);
@@ -121,7 +126,10 @@ TEST(LinearStructureModel, ModesAboveTheCutoffTakeTheirQuasiStaticResponse) {
   Eigen::Vector3d f_now = Eigen::Vector3d::Zero(), rate = Eigen::Vector3d::Zero();
   f_now[1] += u[2] + du[2] * h;  // the port's z drives DOF b
   rate[1] = du[2];
-  const Eigen::Vector3d q_ref = k.ldlt().solve(f_now), v_ref = k.ldlt().solve(rate);
+  const Eigen::Vector3d v_ref = k.ldlt().solve(rate);
+  const Eigen::Vector3d q_ref = k.ldlt().solve(f_now - c * v_ref);
+  const Eigen::Vector3d q_undamped = k.ldlt().solve(f_now);
+  ASSERT_GT((q_ref - q_undamped).norm(), 1e-3 * q_ref.norm());  // the damping term matters
   for (double cutoff : {1e-6, 0.0}) {  // Hz; 0: Nyquist 1/(2h) = 2 Hz, below every mode (2.53, 5.37, 8.13 Hz)
     chain.set_modal_cutoff(cutoff);
     Eigen::VectorXd xe = x;
@@ -136,6 +144,50 @@ TEST(LinearStructureModel, ModesAboveTheCutoffTakeTheirQuasiStaticResponse) {
   Eigen::VectorXd xe = x;
   ASSERT_TRUE(chain.advance_exact(h, u, du, xe));
   EXPECT_GT((xe.head(3) - q_ref).cwiseAbs().maxCoeff(), 1e-2 * q_ref.cwiseAbs().maxCoeff());
+}
+
+// What that means for a coupled response: a harmonic port force, stepped at 1 kHz with linear
+// ramps between samples, every mode above the cutoff. The port's steady response must be the
+// inertia-free receptance T (K + j w C)^-1 T^T, loss angle included (heavier stiffness damping,
+// beta = 0.01 s: C = beta K, so atan(w beta) = 7.2 degrees at 2 Hz), within the ramps' O((w h)^2) error.
+TEST(LinearStructureModel, QuasiStaticModesKeepTheirLossAngleUnderHarmonicLoad) {
+  Chain chain(0.0, 0.01, true);
+  VariableTable t;
+  chain.declare(t);
+  chain.setup({});
+  chain.set_modal_cutoff(1e-6);
+  const Eigen::MatrixXcd k = Eigen::MatrixXd(chain.structure().stiffness).cast<std::complex<double>>();
+  const Eigen::MatrixXcd c = Eigen::MatrixXd(chain.structure().damping).cast<std::complex<double>>();
+  const double f_hz = 2.0, w = 2 * std::numbers::pi * f_hz, h = 1e-3, amplitude = 50.0;
+  Eigen::VectorXcd load = Eigen::VectorXcd::Zero(3);
+  load[1] = 1.0;
+  const std::complex<double> receptance =
+      (k + std::complex<double>(0.0, w) * c).partialPivLu().solve(load)[1];  // m/N at DOF b
+  // Step two seconds (the lags are 10 ms), then fit z = a cos(w t) + b sin(w t) over the third.
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(6);
+  const int steps = 3000;
+  Eigen::MatrixXd fit(1000, 2);
+  Eigen::VectorXd z(1000);
+  for (int i = 0; i < steps; ++i) {
+    const double t0 = i * h;
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(6), du = Eigen::VectorXd::Zero(6);
+    u[2] = amplitude * std::sin(w * t0);
+    du[2] = (amplitude * std::sin(w * (t0 + h)) - u[2]) / h;
+    ASSERT_TRUE(chain.advance_exact(h, u, du, x));
+    if (i >= steps - 1000) {
+      const double t1 = t0 + h;
+      fit.row(i - (steps - 1000)) << std::cos(w * t1), std::sin(w * t1);
+      z[i - (steps - 1000)] = x[1];
+    }
+  }
+  const Eigen::Vector2d ab = fit.colPivHouseholderQr().solve(z);
+  // u = A sin(w t) = Re(-j A e^{jwt}), z = Re(-j A H e^{jwt}) = a cos(w t) + b sin(w t):
+  // H = (b + j a) / A.
+  const std::complex<double> simulated(ab[1] / amplitude, ab[0] / amplitude);
+  const double loss_deg = -std::arg(receptance) * 180.0 / std::numbers::pi;
+  ASSERT_GT(loss_deg, 3.0);  // the case tests something
+  EXPECT_NEAR(std::abs(simulated) / std::abs(receptance), 1.0, 1e-3);
+  EXPECT_NEAR(std::arg(simulated / receptance) * 180.0 / std::numbers::pi, 0.0, 0.05);
 }
 
 TEST(LinearStructureModel, NonProportionalDampingHasNoExactStep) {
