@@ -283,8 +283,21 @@ void LinearStructureModel::assemble(StructuralModel structure, std::vector<Spars
   modal_computed_ = false;
   modal_ok_ = false;
   cached_h_ = -1.0;
+  prepared_cut_ = -1.0;
   structure_ = std::move(structure);
   port_maps_ = std::move(port_maps);
+  {
+    std::vector<Eigen::Triplet<double>> t;
+    for (std::size_t k = 0; k < port_maps_.size(); ++k) {
+      for (int c = 0; c < port_maps_[k].outerSize(); ++c) {
+        for (SparseMatrix::InnerIterator it(port_maps_[k], c); it; ++it) {
+          t.emplace_back(static_cast<int>(6 * k + it.row()), c, it.value());
+        }
+      }
+    }
+    stacked_ports_.resize(static_cast<int>(6 * port_maps_.size()), num_dofs_);
+    stacked_ports_.setFromTriplets(t.begin(), t.end());
+  }
 }
 
 void LinearStructureModel::modal_data() const {
@@ -318,10 +331,7 @@ void LinearStructureModel::modal_data() const {
   modal_g_ = phi_t_m_ * g_;
 }
 
-bool LinearStructureModel::advance_exact(double h, const Eigen::VectorXd& u,
-                                         const Eigen::VectorXd& du, Eigen::VectorXd& x) const {
-  if (!modal_computed_) modal_data();
-  if (!modal_ok_) return false;
+void LinearStructureModel::prepare_step(double h) const {
   const int n = num_dofs_;
   if (h != cached_h_) {
     cached_exp_.resize(n);
@@ -334,31 +344,91 @@ bool LinearStructureModel::advance_exact(double h, const Eigen::VectorXd& u,
       cached_exp_[i] = (a * h).exp();
     }
     cached_h_ = h;
+    prepared_cut_ = -1.0;
+  }
+  const double w_cut =
+      modal_cutoff_hz_ > 0.0 ? 2.0 * std::numbers::pi * modal_cutoff_hz_ : std::numbers::pi / h;
+  if (w_cut == prepared_cut_) return;
+  prepared_cut_ = w_cut;
+  int d = 0;
+  while (d < n && !(omega2_[d] > w_cut * w_cut)) ++d;
+  dynamic_count_ = d;
+  collective_ = false;
+  if (!allow_collective_ || d == n) return;
+  // One lag for all, to rounding (c_i is a product with the modes: its error is ~1e-16 of
+  // beta w_max^2, so relative 1e-9 on tau leaves a wide margin).
+  double tau_min = std::numeric_limits<double>::infinity(), tau_max = 0.0;
+  for (int i = d; i < n; ++i) {
+    const double tau = std::max(modal_c_[i], 0.0) / omega2_[i];
+    tau_min = std::min(tau_min, tau);
+    tau_max = std::max(tau_max, tau);
+  }
+  if (tau_max - tau_min > 1e-9 * tau_max) return;
+  collective_ = true;
+  collective_tau_ = 0.5 * (tau_min + tau_max);
+  const int q = n - d;
+  phi_d_ = phi_.leftCols(d);
+  phi_d_t_m_ = phi_t_m_.topRows(d);
+  b_d_ = modal_b_.topRows(d);
+  const Eigen::VectorXd inv_w2 = omega2_.tail(q).cwiseInverse();
+  const Eigen::MatrixXd phi_q_scaled = phi_.rightCols(q) * inv_w2.asDiagonal();
+  g_t_ = phi_q_scaled * modal_b_.bottomRows(q);
+  g_gravity_ = phi_q_scaled * modal_g_.tail(q);
+}
+
+bool LinearStructureModel::advance_exact(double h, const Eigen::VectorXd& u,
+                                         const Eigen::VectorXd& du, Eigen::VectorXd& x) const {
+  if (!modal_computed_) modal_data();
+  if (!modal_ok_) return false;
+  const int n = num_dofs_;
+  prepare_step(h);
+  const int d = dynamic_count_;
+  const Eigen::VectorXd rate_in = du.size() ? du : Eigen::VectorXd::Zero(u.size());
+  // The dynamic modes: each q_i'' + c_i q_i' + w_i^2 q_i = p_i + p'_i s through the
+  // exponential of its augmented matrix.
+  const auto dynamic = [&](const Eigen::VectorXd& eta, const Eigen::VectorXd& eta_dot,
+                           const Eigen::VectorXd& p, const Eigen::VectorXd& dp, Eigen::VectorXd& eta1,
+                           Eigen::VectorXd& eta_dot1) {
+    for (int i = 0; i < d; ++i) {
+      const Eigen::Matrix4d& e = cached_exp_[i];
+      eta1[i] = e(0, 0) * eta[i] + e(0, 1) * eta_dot[i] + e(0, 2) * p[i] + e(0, 3) * dp[i];
+      eta_dot1[i] = e(1, 0) * eta[i] + e(1, 1) * eta_dot[i] + e(1, 2) * p[i] + e(1, 3) * dp[i];
+    }
+  };
+  if (collective_) {
+    const Eigen::VectorXd eta = phi_d_t_m_ * x.head(n), eta_dot = phi_d_t_m_ * x.tail(n);
+    const Eigen::VectorXd p = b_d_ * u + modal_g_.head(d), dp = b_d_ * rate_in;
+    Eigen::VectorXd eta1(d), eta_dot1(d);
+    dynamic(eta, eta_dot, p, dp, eta1, eta_dot1);
+    // The inertia-free part (see the header): its start, its lagging response to the load at
+    // s = 0, and the decay of the difference.
+    const double tau = collective_tau_;
+    const Eigen::VectorXd start = x.head(n) - phi_d_ * eta;
+    const Eigen::VectorXd rate = g_t_ * rate_in;
+    const Eigen::VectorXd lagging = g_t_ * u + g_gravity_ - tau * rate;
+    const double decay = tau > 0.0 ? std::exp(-h / tau) : 0.0;
+    const Eigen::VectorXd off = (start - lagging) * decay;
+    x.head(n) = phi_d_ * eta1 + lagging + h * rate + off;
+    x.tail(n) = phi_d_ * eta_dot1 + rate - (tau > 0.0 ? Eigen::VectorXd(off / tau) : Eigen::VectorXd::Zero(n));
+    return true;
   }
   const Eigen::VectorXd eta = phi_t_m_ * x.head(n);
   const Eigen::VectorXd eta_dot = phi_t_m_ * x.tail(n);
   const Eigen::VectorXd p = modal_b_ * u + modal_g_;
-  const Eigen::VectorXd dp = du.size() ? Eigen::VectorXd(modal_b_ * du) : Eigen::VectorXd::Zero(n);
-  const double w_cut =
-      modal_cutoff_hz_ > 0.0 ? 2.0 * std::numbers::pi * modal_cutoff_hz_ : std::numbers::pi / h;
+  const Eigen::VectorXd dp = modal_b_ * rate_in;
   Eigen::VectorXd eta1(n), eta_dot1(n);
-  for (int i = 0; i < n; ++i) {
-    if (omega2_[i] > w_cut * w_cut) {  // inertia-free (see the header)
-      // c eta' + w^2 eta = p + p' s, exact over the step: eta follows the load with the lag
-      // tau = c / w^2 (beta for stiffness-proportional damping, whatever the mode), and a start
-      // off that response decays as exp(-s / tau). Dropping c here took the damping of every
-      // mode above the cut-off out of the coupled response: the co-simulated sweep of the MTR
-      // 122 had its frame modes 3 to 5 dB sharper than the strong coupling's (docs/coupling.md).
-      const double tau = modal_c_[i] > 0.0 ? modal_c_[i] / omega2_[i] : 0.0;
-      const double start = (p[i] - dp[i] * tau) / omega2_[i];  // the lagging response at s = 0
-      const double decay = tau > 0.0 ? std::exp(-h / tau) : 0.0;
-      eta1[i] = start + dp[i] * h / omega2_[i] + (eta[i] - start) * decay;
-      eta_dot1[i] = dp[i] / omega2_[i] - (tau > 0.0 ? (eta[i] - start) * decay / tau : 0.0);
-      continue;
-    }
-    const Eigen::Matrix4d& e = cached_exp_[i];
-    eta1[i] = e(0, 0) * eta[i] + e(0, 1) * eta_dot[i] + e(0, 2) * p[i] + e(0, 3) * dp[i];
-    eta_dot1[i] = e(1, 0) * eta[i] + e(1, 1) * eta_dot[i] + e(1, 2) * p[i] + e(1, 3) * dp[i];
+  dynamic(eta, eta_dot, p, dp, eta1, eta_dot1);
+  for (int i = d; i < n; ++i) {  // inertia-free (see the header)
+    // c eta' + w^2 eta = p + p' s, exact over the step: eta follows the load with the lag
+    // tau = c / w^2 (beta for stiffness-proportional damping, whatever the mode), and a start
+    // off that response decays as exp(-s / tau). Dropping c here took the damping of every
+    // mode above the cut-off out of the coupled response: the co-simulated sweep of the MTR
+    // 122 had its frame modes 3 to 5 dB sharper than the strong coupling's (docs/coupling.md).
+    const double tau = modal_c_[i] > 0.0 ? modal_c_[i] / omega2_[i] : 0.0;
+    const double start = (p[i] - dp[i] * tau) / omega2_[i];  // the lagging response at s = 0
+    const double decay = tau > 0.0 ? std::exp(-h / tau) : 0.0;
+    eta1[i] = start + dp[i] * h / omega2_[i] + (eta[i] - start) * decay;
+    eta_dot1[i] = dp[i] / omega2_[i] - (tau > 0.0 ? (eta[i] - start) * decay / tau : 0.0);
   }
   x.head(n) = phi_ * eta1;
   x.tail(n) = phi_ * eta_dot1;
@@ -381,10 +451,11 @@ void LinearStructureModel::derivatives(double, const Eigen::VectorXd& x, const E
 void LinearStructureModel::outputs(double, const Eigen::VectorXd& x, const Eigen::VectorXd&,
                                    Eigen::Ref<Eigen::VectorXd> y) const {
   const int n = num_dofs_;
+  const Eigen::VectorXd motion = stacked_ports_ * x.head(n), velocity = stacked_ports_ * x.tail(n);
   for (std::size_t k = 0; k < ports_->size(); ++k) {
     const int o = (*ports_)[k].output_offset;
-    y.segment<6>(o) = port_maps_[k] * x.head(n);
-    y.segment<6>(o + 6) = port_maps_[k] * x.tail(n);
+    y.segment<6>(o) = motion.segment<6>(static_cast<Eigen::Index>(6 * k));
+    y.segment<6>(o + 6) = velocity.segment<6>(static_cast<Eigen::Index>(6 * k));
   }
 }
 

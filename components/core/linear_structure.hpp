@@ -97,6 +97,10 @@ class LinearStructureModel : public Model {
   std::vector<Port>* ports_ = nullptr;
   StructuralModel structure_;
   std::vector<SparseMatrix> port_maps_;
+  // The port maps stacked (6 rows per port, port order), row-major: outputs() touches only
+  // their non-zeros (column-major 6 x n maps cost a pass over every column per port: 8 % of a
+  // co-simulation of the MTR 122).
+  Eigen::SparseMatrix<double, Eigen::RowMajor> stacked_ports_;
   // Jacobian blocks in the declared pattern (explicit zeros kept), row-major for products.
   Eigen::SparseMatrix<double, Eigen::RowMajor> a_q_;  // -M^-1 K
   Eigen::SparseMatrix<double, Eigen::RowMajor> a_v_;  // -M^-1 C (empty unless may_damp)
@@ -120,6 +124,28 @@ class LinearStructureModel : public Model {
   mutable Eigen::VectorXd modal_c_;  // c_i = phi_i^T C phi_i, 1/s
   mutable double cached_h_ = -1.0;
   mutable std::vector<Eigen::Matrix4d> cached_exp_;
+  // The inertia-free modes taken together, when they share one lag tau = c_i / w_i^2 (C = beta
+  // K, the vehicle's structures): their response is G T^T (u - tau u' + u' s) + G f_g plus a
+  // start that decays as exp(-s / tau), with G = Phi_Q W_Q^-2 Phi_Q^T, and the projection of a
+  // state onto them is x - Phi_D Phi_D^T M x. The step then costs O(n (n_D + inputs)) instead
+  // of the O(n^2) of the full modal transform (4.4 times fewer operations on a 48-element
+  // longeron at 0.5 ms). Set for each step length by prepare_step().
+  void prepare_step(double h) const;
+  mutable double prepared_cut_ = -1.0;
+  mutable int dynamic_count_ = 0;        // modes 0 .. n_D - 1 are dynamic (omega2_ ascending)
+  mutable bool collective_ = false;      // the inertia-free modes share one lag
+  mutable double collective_tau_ = 0.0;  // s
+  mutable Eigen::MatrixXd phi_d_;        // Phi_D
+  mutable Eigen::MatrixXd phi_d_t_m_;    // Phi_D^T M
+  mutable Eigen::MatrixXd b_d_;          // Phi_D^T T^T
+  mutable Eigen::MatrixXd g_t_;          // G T^T
+  mutable Eigen::VectorXd g_gravity_;    // G f_g
+ public:
+  // Tests: whether the collective form is used where it applies (default true).
+  void set_collective_quasi_static(bool on) { allow_collective_ = on; prepared_cut_ = -1.0; }
+
+ private:
+  bool allow_collective_ = true;
 };
 
 }  // namespace mowersim::core

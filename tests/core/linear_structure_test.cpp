@@ -110,8 +110,9 @@ TEST(LinearStructureModel, ExactStepWithLinearlyVaryingLoadEqualsMatrixExponenti
 // q = K^-1 (f(h) - C K^-1 T^T du), v = K^-1 T^T du (the chain has no nodes, so no gravity): dense
 // solves, independent of the modal code. The damping term is 0.7 % of q here; without it the
 // co-simulated frame modes of the MTR 122 lost most of their damping (docs/coupling.md).
-TEST(LinearStructureModel, ModesAboveTheCutoffLoseTheirInertiaButKeepTheirDamping) {
-  Chain chain(0.5, 2e-4, true);
+void expect_inertia_free_steady_ramp(double alpha) {
+  SCOPED_TRACE("alpha " + std::to_string(alpha));
+  Chain chain(alpha, 2e-4, true);
   VariableTable t;
   chain.declare(t);
   chain.setup({});
@@ -144,6 +145,13 @@ TEST(LinearStructureModel, ModesAboveTheCutoffLoseTheirInertiaButKeepTheirDampin
   Eigen::VectorXd xe = x;
   ASSERT_TRUE(chain.advance_exact(h, u, du, xe));
   EXPECT_GT((xe.head(3) - q_ref).cwiseAbs().maxCoeff(), 1e-2 * q_ref.cwiseAbs().maxCoeff());
+}
+
+// alpha = 0.5: every mode its own lag (stepped one by one); alpha = 0: one lag beta for all
+// (stepped together).
+TEST(LinearStructureModel, ModesAboveTheCutoffLoseTheirInertiaButKeepTheirDamping) {
+  expect_inertia_free_steady_ramp(0.5);
+  expect_inertia_free_steady_ramp(0.0);
 }
 
 // What that means for a coupled response: a harmonic port force, stepped at 1 kHz with linear
@@ -188,6 +196,39 @@ TEST(LinearStructureModel, QuasiStaticModesKeepTheirLossAngleUnderHarmonicLoad) 
   ASSERT_GT(loss_deg, 3.0);  // the case tests something
   EXPECT_NEAR(std::abs(simulated) / std::abs(receptance), 1.0, 1e-3);
   EXPECT_NEAR(std::arg(simulated / receptance) * 180.0 / std::numbers::pi, 0.0, 0.05);
+}
+
+// With C = beta K every inertia-free mode lags by beta, and they are stepped together (the
+// collective form, LinearStructureModel::prepare_step): it must give the per-mode step's result
+// to rounding, with some modes dynamic and some not (cut-off 4 Hz: 2.53 Hz dynamic, 5.37 and
+// 8.13 Hz inertia-free) and with none dynamic, over a run of ramped harmonic loads.
+TEST(LinearStructureModel, InertiaFreeModesSteppedTogetherEqualThePerModeStep) {
+  for (double cutoff : {4.0, 1e-6}) {
+    Chain together(0.0, 2e-3, true), apart(0.0, 2e-3, true);
+    VariableTable t1, t2;
+    together.declare(t1);
+    together.setup({});
+    apart.declare(t2);
+    apart.setup({});
+    apart.set_collective_quasi_static(false);
+    together.set_modal_cutoff(cutoff);
+    apart.set_modal_cutoff(cutoff);
+    Eigen::VectorXd xa(6), xb(6);
+    xa << 1e-3, -2e-3, 5e-4, 0.01, 0.0, -0.02;
+    xb = xa;
+    const double h = 1e-3;
+    double scale = 0.0, worst = 0.0;
+    for (int i = 0; i < 500; ++i) {
+      Eigen::VectorXd u = Eigen::VectorXd::Zero(6), du = Eigen::VectorXd::Zero(6);
+      u[2] = 30.0 * std::sin(20.0 * i * h);
+      du[2] = (30.0 * std::sin(20.0 * (i + 1) * h) - u[2]) / h;
+      ASSERT_TRUE(together.advance_exact(h, u, du, xa));
+      ASSERT_TRUE(apart.advance_exact(h, u, du, xb));
+      scale = std::max(scale, xb.cwiseAbs().maxCoeff());
+      worst = std::max(worst, (xa - xb).cwiseAbs().maxCoeff());
+    }
+    EXPECT_LE(worst, 1e-12 * scale) << "cutoff " << cutoff << " Hz";
+  }
 }
 
 TEST(LinearStructureModel, NonProportionalDampingHasNoExactStep) {
