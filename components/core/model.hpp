@@ -70,6 +70,13 @@ class Model {
     (void)h, (void)u, (void)du, (void)x;
     return false;
   }
+  // The same from time t, for models whose equations depend on time (the Shaker's signal);
+  // the co-simulation layers call this one. By default, advance_exact.
+  virtual bool advance_exact_at(double t, double h, const Eigen::VectorXd& u, const Eigen::VectorXd& du,
+                                Eigen::VectorXd& x) const {
+    (void)t;
+    return advance_exact(h, u, du, x);
+  }
 
   // State events: functions whose sign change marks a change of the equations (a tire leaving
   // the ground). event_name(i, rising) says in words what a crossing means, for the log.

@@ -1,5 +1,7 @@
 #include "components/shaker/shaker.hpp"
 
+#include <unsupported/Eigen/MatrixFunctions>
+
 #include <cmath>
 #include <sstream>
 
@@ -94,6 +96,7 @@ void Shaker::setup(const core::ModelContext&) {
   signal_ = SweepSignal(spec_);
   length_ = signal_.length();
   armature_.position = Eigen::Vector3d(armature_xyz_[0], armature_xyz_[1], armature_xyz_[2]);
+  propagator_h_ = -1.0;  // the mass, stiffness or damping may have changed
 }
 
 double Shaker::force_cell(double t, const Eigen::VectorXd&, const Eigen::VectorXd& u) const {
@@ -123,6 +126,42 @@ void Shaker::outputs(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& 
   y.segment<3>(force_xyz_output_) = f * e_;
   y[drive_output_] = signal_.force(t);
   y[frequency_output_] = signal_.frequency_hz(t);
+}
+
+bool Shaker::advance_exact_at(double t, double h, const Eigen::VectorXd& u, const Eigen::VectorXd& du,
+                              Eigen::VectorXd& x) const {
+  if (mass_ == 0.0) {  // no dynamics: s' = v, v' = 0
+    x[kS] += x[kV] * h;
+    return true;
+  }
+  const double tau = h / kSignalPoints;
+  if (h != propagator_h_) {
+    Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Zero();
+    m(0, 1) = 1.0;
+    m(1, 0) = -stiffness_ / mass_;
+    m(1, 1) = -damping_ / mass_;
+    m.block<2, 2>(0, 2).setIdentity();
+    m.block<2, 2>(2, 4).setIdentity();
+    const Eigen::Matrix<double, 6, 6> e = (m * tau).exp();
+    phi_ = e.block<2, 2>(0, 0);
+    g0_ = e.block<2, 2>(0, 2);
+    g1_ = e.block<2, 2>(0, 4);
+    propagator_h_ = h;
+  }
+  const double f0 = e_.dot(u.segment<3>(armature_.input_offset));
+  const double f1 = du.size() ? e_.dot(du.segment<3>(armature_.input_offset)) : 0.0;
+  Eigen::Vector2d w(x[kS], x[kV]);
+  double coil = signal_.force(t);
+  for (int i = 0; i < kSignalPoints; ++i) {
+    const double next = signal_.force(t + (i + 1) * tau);
+    const Eigen::Vector2d c0(0.0, (coil + f0 + f1 * i * tau) / mass_);
+    const Eigen::Vector2d c1(0.0, ((next - coil) / tau + f1) / mass_);
+    w = phi_ * w + g0_ * c0 + g1_ * c1;
+    coil = next;
+  }
+  x[kS] = w[0];
+  x[kV] = w[1];
+  return true;
 }
 
 Eigen::SparseMatrix<double> Shaker::jacobian(double, const Eigen::VectorXd&,

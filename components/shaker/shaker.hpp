@@ -35,6 +35,14 @@ class Shaker : public core::Model {
   Eigen::SparseMatrix<double> jacobian(double t, const Eigen::VectorXd& x,
                                        const Eigen::VectorXd& u) const override;
   bool linear() const override { return true; }
+  // Co-simulation step from t: the armature's equation is linear with constant coefficients;
+  // the port force ramps over the step and the coil force F(t) is taken linear between
+  // kSignalPoints + 1 points of the step (relative error below (w h / kSignalPoints)^2 / 8: 3e-6
+  // at 50 Hz and 0.5 ms), each piece stepped exactly with propagators computed once per step
+  // length. It replaced a CVODE step (14 % of the MTR 122's co-simulated sweep).
+  bool advance_exact_at(double t, double h, const Eigen::VectorXd& u, const Eigen::VectorXd& du,
+                        Eigen::VectorXd& x) const override;
+  static constexpr int kSignalPoints = 32;
 
   enum State { kS = 0, kV, kNumStates };
   const SweepSignal& signal() const { return signal_; }
@@ -55,6 +63,9 @@ class Shaker : public core::Model {
   SweepSignal signal_;
   core::Port armature_;
   int force_output_ = -1, force_xyz_output_ = -1, drive_output_ = -1, frequency_output_ = -1;
+  // x(tau) = Phi x + G0 c0 + G1 c1 for x' = A x + c0 + c1 s over one piece tau = h / kSignalPoints.
+  mutable double propagator_h_ = -1.0;
+  mutable Eigen::Matrix2d phi_, g0_, g1_;
 };
 
 }  // namespace mowersim::shaker

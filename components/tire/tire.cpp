@@ -167,20 +167,30 @@ bool Tire::advance_exact(double h, const Eigen::VectorXd& u, const Eigen::Vector
   const Eigen::MatrixXd a = j.topLeftCorner(nx, nx), b = j.block(0, nx, nx, nu);
   Eigen::VectorXd f(nx);
   derivatives(0.0, x, u, f);
-  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(nx + 2, nx + 2);
-  m.topLeftCorner(nx, nx) = a;
-  m.col(nx).head(nx) = f - a * x;  // B u + b
-  m.col(nx + 1).head(nx) = b * du;
-  m(nx + 1, nx) = 1.0;
-  const Eigen::MatrixXd e = (m * (h / kContactChecks)).exp();
-  Eigen::VectorXd w(nx + 2);
-  w << x, 1.0, 0.0;
+  const Eigen::VectorXd c0 = f - a * x;  // B u + b
+  const Eigen::VectorXd c1 = b * du;
+  Propagator& p = propagators_[contact ? 1 : 0];
+  const double tau = h / kContactChecks;
+  if (p.h != h || p.a.rows() != nx || p.a != a) {
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(3 * nx, 3 * nx);
+    m.topLeftCorner(nx, nx) = a;
+    m.block(0, nx, nx, nx).setIdentity();
+    m.block(nx, 2 * nx, nx, nx).setIdentity();
+    const Eigen::MatrixXd e = (m * tau).exp();
+    p.h = h;
+    p.a = a;
+    p.phi = e.topLeftCorner(nx, nx);
+    p.g0 = e.block(0, nx, nx, nx);
+    p.g1 = e.block(0, 2 * nx, nx, nx);
+  }
+  Eigen::VectorXd w = x;
   for (int i = 1; i <= kContactChecks; ++i) {
-    w = e * w;
-    event_indicators(0.0, w.head(nx), u + du * (h * i / kContactChecks), z);
+    // Sub-step from s = (i - 1) tau: the load there is c0 + c1 (i - 1) tau.
+    w = p.phi * w + p.g0 * (c0 + c1 * ((i - 1) * tau)) + p.g1 * c1;
+    event_indicators(0.0, w, u + du * (h * i / kContactChecks), z);
     if (contact ? !(z[0] > 0.0) : !(z[0] < 0.0)) return false;  // the mode changes in the step
   }
-  x = w.head(nx);
+  x = w;
   return true;
 }
 

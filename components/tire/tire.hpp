@@ -65,6 +65,15 @@ class Tire : public core::Model {
   core::Port hub_;
   int contact_force_output_ = -1;
   std::array<double, 3> hub_xyz_{};
+  // advance_exact's propagators for one sub-step tau = h / kContactChecks of a contact mode:
+  // x(tau) = Phi x + G0 c0 + G1 c1 for x' = A x + c0 + c1 s (from the exponential of
+  // [A I 0; 0 0 I; 0 0 0] tau), kept per mode while h and A stay the same (one exponential per
+  // run instead of one per step: the tires were 8 % of the MTR 122's co-simulated sweep).
+  struct Propagator {
+    double h = -1.0;
+    Eigen::MatrixXd a, phi, g0, g1;
+  };
+  mutable std::array<Propagator, 2> propagators_;
 };
 
 }  // namespace mowersim::tire

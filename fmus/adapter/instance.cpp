@@ -975,7 +975,7 @@ fmi2Status Instance::do_step(double t, double h) {
   if (!ensure_setup("fmi2DoStep")) return fmi2Error;
   if (h == 0.0) return fmi2OK;
   try {
-    if (!model_->advance_exact(h, u_, du_, x_)) {
+    if (!model_->advance_exact_at(time_, h, u_, du_, x_)) {
       if (!stepper_) stepper_ = std::make_unique<CvodeStepper>(*model_, x_.size(), tolerance_);
       stepper_->step(time_, h, u_, du_, x_, [this](int i, bool rising, double te) {
         log(fmi2OK, kCatEvents, model_->event_name(i, rising) + " at t = " + fmt(te) + " s");

@@ -196,7 +196,7 @@ void ModelSubsystem::cs_do_step(double t, double h) {
     throw std::runtime_error("subsystem '" + name_ + "': step from t = " + std::to_string(t) +
                              " s but the stepper is at " + std::to_string(cs_t_) + " s");
   }
-  if (!model_->advance_exact(h, cs_u_, cs_du_, cs_x_)) {
+  if (!model_->advance_exact_at(t, h, cs_u_, cs_du_, cs_x_)) {
     // Classical RK4 (inputs u + du (t - t_step)), sub-steps of at most max_substep_.
     const int n = std::max(1, static_cast<int>(std::ceil(h / max_substep_ - 1e-9)));
     const double dt = h / n;

@@ -54,6 +54,15 @@ TEST(TireExactStep, InContactMatchesTheDampedOscillatorUnderARampingLoad) {
       x0[Tire::kX] + x0[Tire::kVx] * h + (u[0] * h * h / 2 + du[0] * h * h * h / 6) / kM;
   EXPECT_NEAR(x[Tire::kX], xl, 1e-15);
   EXPECT_NEAR(x[Tire::kVx], x0[Tire::kVx] + (u[0] * h + du[0] * h * h / 2) / kM, 1e-13);
+  // A second step continues the ramp from where the first ended, with the propagators the
+  // first one kept (advance_exact computes them once per step length and contact mode): the
+  // closed form over 2 h.
+  const Eigen::VectorXd u1 = u + du * h;
+  ASSERT_TRUE(s.tire.advance_exact(h, u1, du, x));
+  EXPECT_NEAR(x[Tire::kZ], radial_closed_form(x0[Tire::kZ], x0[Tire::kVz], u[2], du[2], 2 * h), 1e-14);
+  const double xl2 = x0[Tire::kX] + x0[Tire::kVx] * 2 * h +
+                     (u[0] * 4 * h * h / 2 + du[0] * 8 * h * h * h / 6) / kM;
+  EXPECT_NEAR(x[Tire::kX], xl2, 1e-15);
 }
 
 TEST(TireExactStep, ClearOfTheGroundFallsFreely) {

@@ -1,6 +1,6 @@
 # FRF foundations (docs/frf.md): the shaker's signal, UFF dataset 58, the analytic FRF, the H1
 # estimator, the frf command; modal identification (modal_id_test.cpp, docs/modal_id.md).
-add_executable(frf_tests shaker_signal_test.cpp uff58_test.cpp analytic_frf_test.cpp h1_test.cpp
+add_executable(frf_tests shaker_signal_test.cpp shaker_step_test.cpp uff58_test.cpp analytic_frf_test.cpp h1_test.cpp
   frf_command_test.cpp frf_sweep_test.cpp modal_id_test.cpp)
 target_link_libraries(frf_tests PRIVATE mowersim_shaker mowersim_frf mowersim_frf_cli GTest::gtest
   GTest::gmock GTest::gtest_main)
