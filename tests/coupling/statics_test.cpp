@@ -202,7 +202,7 @@ TEST_P(BundledSystem, TiresCarryTheWholeWeight) {
       tires.emplace_back(c.name, parameter(c, "radial_stiffness", kTireStiffness));
     } else if (type == "RigidBody") {
       weight += parameter(c, "mass", 1.0) * kG;
-    } else if (type == "TimoshenkoBeam") {
+    } else if (type.rfind("TimoshenkoBeam", 0) == 0) {  // either mass form
       const beam::RectangularTube tube(parameter(c, "width", kWidth),
                                        parameter(c, "height", kHeight),
                                        parameter(c, "wall_thickness", kWall));

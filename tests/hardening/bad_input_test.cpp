@@ -321,7 +321,7 @@ TEST(BadInput, UnknownBeamNodeIsNamedWithItsLine) {
   c.edit_ssd("b=\"longeron.n44\"", "b=\"longeron.n444\"");
   c.expect_refused_by_all("system.ssd", 1,
                           at(c.ssd_path(), line_of(c.ssd_path(), "longeron.n444")) +
-                              "joint 'front_mount': component 'longeron' \\(TimoshenkoBeam\\.fmu\\) "
+                              "joint 'front_mount': component 'longeron' \\(TimoshenkoBeamLumped\\.fmu\\) "
                               "has no port 'n444'");
 }
 

@@ -246,7 +246,7 @@ TEST_F(ExampleSystem, BeamOnTiresCombinesInlineAndFileBindings) {
   const SystemSpec s = read_ssd(install("beam_on_tires"));
   ASSERT_EQ(s.components.size(), 7u);
   EXPECT_EQ(s.components[0].name, "longeron");
-  EXPECT_EQ(s.components[0].fmu.filename(), "TimoshenkoBeam.fmu");
+  EXPECT_EQ(s.components[0].fmu.filename(), "TimoshenkoBeamLumped.fmu");
   EXPECT_EQ(value(s, "tire_fl", "wheel_mass"), 6.0);           // inline, in the .ssd
   EXPECT_EQ(value(s, "tire_rr", "radial_stiffness"), 140000);  // inline
   EXPECT_EQ(value(s, "tire_rr", "spin_inertia"), 0.41);        // from the .ssv
