@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <numbers>
@@ -203,7 +202,6 @@ std::vector<Mode> sparse_modes(const Descriptor& d, SparseModalOptions o, Sparse
     }
     const Eigen::VectorXcd nu = eigs.eigenvalues();
     const Eigen::MatrixXcd vec = eigs.eigenvectors();
-    if (std::getenv("MOWERSIM_DEBUG_MODES")) std::fprintf(stderr, "nev %d ncv %d ops %ld it %ld size %d\n", nev, ncv, (long)eigs.num_operations(), (long)eigs.num_iterations(), size);
     if (stats) *stats = {nev, static_cast<int>(eigs.num_operations()), static_cast<int>(eigs.num_iterations()), size};
     double farthest = 0.0;
     for (int i = 0; i < nu.size(); ++i) farthest = std::max(farthest, 1.0 / std::abs(nu[i]));
@@ -237,7 +235,6 @@ std::vector<Mode> sparse_modes(const Descriptor& d, SparseModalOptions o, Sparse
         // and converges in a few restarts; when nothing is missing, the largest left are those
         // past the band, often in the -1/beta cluster, where converging two would take long.
         more.compute(Spectra::SortRule::LargestMagn, 20, 1e-6);
-        if (std::getenv("MOWERSIM_DEBUG_MODES")) std::fprintf(stderr, "deflated round %d ops %ld it %ld info %d\n", round, (long)more.num_operations(), (long)more.num_iterations(), (int)more.info());
         if (more.info() != Spectra::CompInfo::Successful) break;
         const Eigen::VectorXcd nu2 = more.eigenvalues();
         const Eigen::MatrixXcd vec2 = more.eigenvectors();

@@ -1,5 +1,6 @@
 #include "master/diagnosis/modal_model.hpp"
 
+#include <algorithm>
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
 #include <cmath>
@@ -23,13 +24,19 @@ struct Pair {
 ModalModel modal_model(const coupling::Descriptor& d, double fcut_hz) {
   coupling::SparseModalOptions options;
   options.fmax_hz = fcut_hz;
-  const std::vector<coupling::Mode> right = coupling::sparse_modes(d, options);
+  coupling::SparseModalStats right_stats;
+  const std::vector<coupling::Mode> right = coupling::sparse_modes(d, options, &right_stats);
   coupling::Descriptor dt;
   dt.num_states = d.num_states;
   dt.num_multipliers = d.num_multipliers;
   dt.e = d.e.transpose();
   dt.a = d.a.transpose();
-  const std::vector<coupling::Mode> left = coupling::sparse_modes(dt, options);
+  // The transposed pencil has the same eigenvalues: ask at once for the count that covered the
+  // band on the right (the growth from 40 had cost the left side 484 of its 722 operations on
+  // the MTR 122 to 400 Hz).
+  coupling::SparseModalOptions left_options = options;
+  left_options.initial_count = std::max(options.initial_count, right_stats.requested);
+  const std::vector<coupling::Mode> left = coupling::sparse_modes(dt, left_options);
 
   ModalModel model;
   model.fcut_hz = fcut_hz;
