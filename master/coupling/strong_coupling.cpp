@@ -38,6 +38,45 @@ using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDelete
 using SolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter>;
 using IdaPtr = std::unique_ptr<void, IdaDeleter>;
 
+// The KLU solver's setup. SUNDIALS' own refactors with the kept pivot order, then, if KLU's
+// cheap rcond (min / max |u_ii|) is below eps^(2/3), estimates the condition number and above
+// 1 / eps^(2/3) factors again from scratch with pivoting. The assembly's rows span K / m ~ 1e12
+// (a structure's accelerations) next to unit kinematic and constraint rows, so that happened at
+// every Newton matrix: the full factorization (klu_l_kernel) was 29 % of the MTR 122's released
+// run, twice the refactorization. Here the pivots are kept while rcond stays within 1e3 of its
+// value after the last full factorization (a refactorization that lost stability shows as
+// small pivots), and a zero pivot or a larger drop factors again. common.user_data holds that
+// reference value (KLU leaves it to the user when no user ordering is set).
+int refactor_setup(SUNLinearSolver ls, SUNMatrix a) {
+  auto* c = static_cast<SUNLinearSolverContent_KLU>(ls->content);
+  auto* reference = static_cast<double*>(c->common.user_data);
+  if (c->first_factorize || c->numeric == nullptr || reference == nullptr) {
+    const int r = SUNLinSolSetup_KLU(ls, a);
+    if (r == SUNLS_SUCCESS && reference != nullptr && c->numeric != nullptr &&
+        sun_klu_rcond(c->symbolic, c->numeric, &c->common)) {
+      *reference = c->common.rcond;
+    }
+    return r;
+  }
+  sunindextype* colptr = SUNSparseMatrix_IndexPointers(a);
+  sunindextype* rowind = SUNSparseMatrix_IndexValues(a);
+  realtype* data = SUNSparseMatrix_Data(a);
+  const bool kept = sun_klu_refactor(colptr, rowind, data, c->symbolic, c->numeric, &c->common) &&
+                    sun_klu_rcond(c->symbolic, c->numeric, &c->common) &&
+                    c->common.rcond >= 1e-3 * *reference;
+  if (!kept) {
+    sun_klu_free_numeric(&c->numeric, &c->common);
+    c->numeric = sun_klu_factor(colptr, rowind, data, c->symbolic, &c->common);
+    if (c->numeric == nullptr) {
+      c->last_flag = SUNLS_PACKAGE_FAIL_UNREC;
+      return c->last_flag;
+    }
+    if (sun_klu_rcond(c->symbolic, c->numeric, &c->common)) *reference = c->common.rcond;
+  }
+  c->last_flag = SUNLS_SUCCESS;
+  return c->last_flag;
+}
+
 double* data(N_Vector v) { return N_VGetArrayPointer(v); }
 
 }  // namespace
@@ -50,6 +89,7 @@ struct StrongCoupling::Impl {
   VectorPtr yy, yp, id, atol, weights;
   MatrixPtr jac;
   SolverPtr solver;
+  double klu_reference_rcond = 0.0;  // rcond after the last full factorization (refactor_setup)
   IdaPtr mem;
   SparseMatrix pattern;  // CSC pattern of dF/dz + cj dF/dz'
   SparseMatrix dp0t;     // Dp^T at the start point: the GGL projection direction
@@ -340,6 +380,8 @@ void StrongCoupling::initialize(double t0, const Eigen::VectorXd& x0_in) {
   SUNLinearSolver ls = SUNLinSol_KLU(s.yy.get(), jm, ctx);
   if (!ls) throw std::runtime_error("strong coupling: SUNLinSol_KLU failed");
   s.solver.reset(ls);
+  SUNLinSol_KLUGetCommon(ls)->user_data = &s.klu_reference_rcond;
+  ls->ops->setup = &refactor_setup;
   s.check(IDASetLinearSolver(mem, ls, jm), "IDASetLinearSolver");
   s.check(IDASetJacFn(mem, &Impl::jacobian), "IDASetJacFn");
   s.indicator_owner.clear();
