@@ -462,7 +462,7 @@ int run_frf(const FrfOptions& o) {
     }
     csv << "\n";
   }
-  const std::string uff = io::format_uff58(records);
+  const std::string uff = o.uff_format == "binary" ? io::format_uff58b(records) : io::format_uff58(records);
   io::write_file_atomically(o.out / "frf.uff", uff);
   io::write_file_atomically(o.out / "frf.csv", csv.str());
   // The page of these results (docs/report.md), from the files just written.
@@ -519,6 +519,9 @@ void add_frf_command(CLI::App& app, FrfOptions& options, CLI::App*& cmd) {
   cmd->add_option("--reference", o->reference,
                   "sweep: force (the Shaker's force cell) or drive_force (its coil force)")
       ->check(CLI::IsMember({"force", "drive_force"}))
+      ->capture_default_str();
+  cmd->add_option("--uff-format", o->uff_format, "frf.uff as ascii (dataset 58) or binary (dataset 58b)")
+      ->check(CLI::IsMember({"ascii", "binary"}))
       ->capture_default_str();
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
 }

@@ -20,6 +20,7 @@ struct FrfOptions {
   std::string solver = "hessenberg";     // hessenberg | sparse_lu (master/analysis/frf.hpp) | modal
   std::string quantity = "mobility";     // receptance | mobility | accelerance
   std::filesystem::path out = "out/frf";
+  std::string uff_format = "ascii";      // ascii (dataset 58) | binary (dataset 58b)
   // --- sweep only (docs/frf.md, "The sweep method") ---
   std::string coupling = "strong";  // strong | cosim
   double step = 1e-3;               // s: sampling interval

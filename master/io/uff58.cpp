@@ -470,70 +470,118 @@ std::string axis_line(const UffAxis& a, int record, const char* what) {
 
 }  // namespace
 
+namespace {
+
+// Checks record k and returns records 6-11 of it after its ID lines (records 1-5): the text
+// both the ASCII and the binary form share. Sets `complex` and `dbl` from the ordinate type.
+std::string header_of(const Uff58Record& r, std::size_t k, bool& complex, bool& dbl) {
+  const int id = static_cast<int>(k);
+  const std::size_t n = r.x.size();
+  if (r.y.size() != n) {
+    throw std::invalid_argument("UFF 58 record " + std::to_string(id) + ": " + std::to_string(n) +
+                                " abscissae but " + std::to_string(r.y.size()) + " ordinates");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(r.x[i]) || !std::isfinite(r.y[i].real()) || !std::isfinite(r.y[i].imag())) {
+      throw std::invalid_argument("UFF 58 record " + std::to_string(id) + ": point " +
+                                  std::to_string(i) + " is not finite");
+    }
+  }
+  double x_min = n ? r.x.front() : 0.0, dx = 0.0;
+  if (r.even && n > 1) {
+    dx = (r.x.back() - r.x.front()) / static_cast<double>(n - 1);
+    const double span = std::abs(r.x.back() - r.x.front());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::abs(r.x[i] - (x_min + i * dx)) > 1e-9 * span) {
+        throw std::invalid_argument("UFF 58 record " + std::to_string(id) +
+                                    ": abscissa is not evenly spaced at point " +
+                                    std::to_string(i) + " (write it as uneven)");
+      }
+    }
+  }
+  std::string out;
+  for (int i = 0; i < 5; ++i) {
+    check_text(r.id_lines[i], 80, id, "ID line");
+    out += (r.id_lines[i].empty() ? std::string("NONE") : r.id_lines[i]) + "\n";
+  }
+  check_text(r.response_entity, 10, id, "response entity");
+  check_text(r.reference_entity, 10, id, "reference entity");
+  out += printf_string("%5d%10d%5d%10d %-10s%10d%4d %-10s%10d%4d\n", r.function_type,
+                       r.function_id, r.version, r.load_case, r.response_entity.c_str(),
+                       r.response_node, r.response_direction, r.reference_entity.c_str(),
+                       r.reference_node, r.reference_direction);
+  out += printf_string("%10d%10zu%10d%13.5E%13.5E%13.5E\n", static_cast<int>(r.ordinate_type), n,
+                       r.even ? 1 : 0, r.even ? x_min : 0.0, r.even ? dx : 0.0, r.z_value);
+  out += axis_line(r.abscissa, id, "abscissa axis");
+  out += axis_line(r.ordinate, id, "ordinate axis");
+  out += axis_line(r.denominator, id, "denominator axis");
+  out += axis_line(r.z_axis, id, "z axis");
+  complex = r.ordinate_type == UffOrdinate::complex_single || r.ordinate_type == UffOrdinate::complex_double;
+  dbl = r.ordinate_type == UffOrdinate::real_double || r.ordinate_type == UffOrdinate::complex_double;
+  return out;
+}
+
+// Record 12's numbers in file order: each abscissa value before its ordinate when uneven.
+std::vector<double> data_of(const Uff58Record& r, bool complex) {
+  std::vector<double> values;
+  for (std::size_t i = 0; i < r.x.size(); ++i) {
+    if (!r.even) values.push_back(r.x[i]);
+    values.push_back(r.y[i].real());
+    if (complex) values.push_back(r.y[i].imag());
+  }
+  return values;
+}
+
+}  // namespace
+
 std::string format_uff58(const std::vector<Uff58Record>& records) {
   std::string out;
   for (std::size_t k = 0; k < records.size(); ++k) {
     const Uff58Record& r = records[k];
-    const int id = static_cast<int>(k);
-    const std::size_t n = r.x.size();
-    if (r.y.size() != n) {
-      throw std::invalid_argument("UFF 58 record " + std::to_string(id) + ": " + std::to_string(n) +
-                                  " abscissae but " + std::to_string(r.y.size()) + " ordinates");
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(r.x[i]) || !std::isfinite(r.y[i].real()) ||
-          !std::isfinite(r.y[i].imag())) {
-        throw std::invalid_argument("UFF 58 record " + std::to_string(id) + ": point " +
-                                    std::to_string(i) + " is not finite");
-      }
-    }
-    double x_min = n ? r.x.front() : 0.0, dx = 0.0;
-    if (r.even && n > 1) {
-      dx = (r.x.back() - r.x.front()) / static_cast<double>(n - 1);
-      const double span = std::abs(r.x.back() - r.x.front());
-      for (std::size_t i = 0; i < n; ++i) {
-        if (std::abs(r.x[i] - (x_min + i * dx)) > 1e-9 * span) {
-          throw std::invalid_argument("UFF 58 record " + std::to_string(id) +
-                                      ": abscissa is not evenly spaced at point " +
-                                      std::to_string(i) + " (write it as uneven)");
-        }
-      }
-    }
-    out += "    -1\n    58\n";
-    for (int i = 0; i < 5; ++i) {
-      check_text(r.id_lines[i], 80, id, "ID line");
-      out += (r.id_lines[i].empty() ? std::string("NONE") : r.id_lines[i]) + "\n";
-    }
-    check_text(r.response_entity, 10, id, "response entity");
-    check_text(r.reference_entity, 10, id, "reference entity");
-    out += printf_string("%5d%10d%5d%10d %-10s%10d%4d %-10s%10d%4d\n", r.function_type,
-                         r.function_id, r.version, r.load_case, r.response_entity.c_str(),
-                         r.response_node, r.response_direction, r.reference_entity.c_str(),
-                         r.reference_node, r.reference_direction);
-    out += printf_string("%10d%10zu%10d%13.5E%13.5E%13.5E\n", static_cast<int>(r.ordinate_type), n,
-                         r.even ? 1 : 0, r.even ? x_min : 0.0, r.even ? dx : 0.0, r.z_value);
-    out += axis_line(r.abscissa, id, "abscissa axis");
-    out += axis_line(r.ordinate, id, "ordinate axis");
-    out += axis_line(r.denominator, id, "denominator axis");
-    out += axis_line(r.z_axis, id, "z axis");
-    const bool complex = r.ordinate_type == UffOrdinate::complex_single ||
-                         r.ordinate_type == UffOrdinate::complex_double;
-    const bool dbl = r.ordinate_type == UffOrdinate::real_double ||
-                     r.ordinate_type == UffOrdinate::complex_double;
-    // The numbers in file order with their formats; lines break after a fixed count.
-    std::vector<std::pair<double, bool>> values;  // (value, double precision field)
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!r.even) values.emplace_back(r.x[i], false);
-      values.emplace_back(r.y[i].real(), dbl);
-      if (complex) values.emplace_back(r.y[i].imag(), dbl);
-    }
+    bool complex = false, dbl = false;
+    out += "    -1\n    58\n" + header_of(r, k, complex, dbl);
+    // The numbers with their formats (an uneven abscissa is single precision); lines break
+    // after a fixed count.
+    const std::vector<double> values = data_of(r, complex);
+    const std::size_t stride = (r.even ? 0 : 1) + (complex ? 2 : 1);
     const std::size_t per_line = !dbl ? 6 : (r.even ? 4 : (complex ? 3 : 4));
     for (std::size_t i = 0; i < values.size(); ++i) {
-      out += values[i].second ? printf_string("%20.12E", values[i].first)
-                              : printf_string("%13.5E", values[i].first);
+      const bool abscissa = !r.even && i % stride == 0;
+      out += dbl && !abscissa ? printf_string("%20.12E", values[i]) : printf_string("%13.5E", values[i]);
       if ((i + 1) % per_line == 0 || i + 1 == values.size()) out += "\n";
     }
     out += "    -1\n";
+  }
+  return out;
+}
+
+std::string format_uff58b(const std::vector<Uff58Record>& records) {
+  std::string out;
+  for (std::size_t k = 0; k < records.size(); ++k) {
+    const Uff58Record& r = records[k];
+    bool complex = false, dbl = false;
+    const std::string header = header_of(r, k, complex, dbl);
+    const std::vector<double> values = data_of(r, complex);
+    const std::size_t size = dbl ? 8 : 4;
+    // Format(I6,1A1,I6,I6,I12,I12,I6,I6,I12,I12): little endian (1), IEEE 754 (2), 11 ASCII
+    // lines, the bytes of record 12, four unused fields.
+    out += "    -1\n";
+    out += printf_string("%6d%c%6d%6d%12d%12zu%6d%6d%12d%12d\n", 58, 'b', 1, 2, 11, values.size() * size, 0,
+                         0, 0, 0);
+    out += header;
+    std::string data(values.size() * size, '\0');
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      unsigned char b[8];
+      if (dbl) {
+        std::memcpy(b, &values[i], 8);
+      } else {
+        const float f = static_cast<float>(values[i]);
+        std::memcpy(b, &f, 4);
+      }
+      if (std::endian::native != std::endian::little) std::reverse(b, b + size);
+      std::memcpy(data.data() + i * size, b, size);
+    }
+    out += data + "\n    -1\n";
   }
   return out;
 }

@@ -80,6 +80,10 @@ std::vector<Uff58Record> read_uff58(const std::filesystem::path& path);
 // std::invalid_argument naming the record (0-based) and field for sizes that do not match,
 // a text longer than its field, non-finite numbers or uneven abscissae in an even record.
 std::string format_uff58(const std::vector<Uff58Record>& records);
+// The same records as binary dataset 58b (records 1-11 in ASCII, record 12 as raw
+// little-endian IEEE 754 reals in the ordinate's precision, each abscissa value before its
+// ordinate when uneven; the layout parse_uff58 reads, docs/frf.md). Throws as format_uff58.
+std::string format_uff58b(const std::vector<Uff58Record>& records);
 // Writes format_uff58(records) atomically (master/io/atomic_file.hpp).
 void write_uff58(const std::filesystem::path& path, const std::vector<Uff58Record>& records);
 

@@ -115,6 +115,34 @@ TEST(FrfCommand, SingleDofReceptanceInTheUffFileIsTheClosedFormWithPeakOneOverTw
   EXPECT_TRUE(fs::exists(dir / "out" / "frf.csv"));
 }
 
+// --uff-format binary: the same FRF as dataset 58b, bit for bit what the solver computed, so
+// within the ASCII file's 13 digits of it; the closed form as tight as the LU (1e-13).
+TEST(FrfCommand, BinaryUffHoldsTheSameReceptanceAsTheAsciiFile) {
+  const fs::path dir = fs::temp_directory_path() / "mowersim_frf_command_binary_test";
+  fs::remove_all(dir);
+  const fs::path ssd = write_system(dir);
+  for (const std::string format : {"ascii", "binary"}) {
+    run({"frf", ssd.string(), "--input", "P1", "--outputs", "P1", "--fmin", "1", "--fmax", "50",
+         "--resolution", "0.05", "--quantity", "receptance", "--solver", "sparse_lu", "--uff-format", format,
+         "--out", (dir / format).string()});
+  }
+  std::ifstream in(dir / "binary" / "frf.uff", std::ios::binary);
+  std::string head(20, ' ');
+  in.read(head.data(), 20);
+  EXPECT_EQ(head.substr(0, 17), "    -1\n    58b   ");
+  const auto a = io::read_uff58(dir / "ascii" / "frf.uff"), b = io::read_uff58(dir / "binary" / "frf.uff");
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_EQ(b.size(), 1u);
+  ASSERT_EQ(b[0].y.size(), 981u);
+  EXPECT_EQ(b[0].ordinate, a[0].ordinate);
+  for (std::size_t i = 0; i < b[0].y.size(); ++i) {
+    EXPECT_NEAR(std::abs(b[0].y[i] - a[0].y[i]), 0.0, 5e-13 * std::abs(a[0].y[i])) << i;
+    const double w = 2 * std::numbers::pi * b[0].x[i];
+    const Complex h = 1.0 / Complex(kK - kMass * w * w, kC * w);
+    EXPECT_NEAR(std::abs(b[0].y[i] - h), 0.0, 1e-12 * std::abs(h)) << b[0].x[i] << " Hz";
+  }
+}
+
 TEST(FrfCommand, ModalSolverGivesTheSingleDofClosedForm) {
   // The vertical mode is one mode of the pencil: its modal superposition is exact, and the
   // residual of the others (decoupled from P1) is zero.

@@ -151,6 +151,50 @@ const char* kForeignFile =
     "  1.25E-01\r\n"
     "    -1\r\n";
 
+// The binary form written here reads back bit for bit in double precision (x of an uneven
+// record included: in 58b it has the ordinate's precision), to float rounding in single; mixed
+// with an ASCII dataset after it, and the header fields as in ASCII.
+TEST(Uff58, WrittenBinaryFilesReadBackInEveryOrdinateTypeAndAbscissaLayout) {
+  std::vector<Uff58Record> written;
+  written.push_back(frf_record(UffOrdinate::complex_double, true, 11));
+  written.push_back(frf_record(UffOrdinate::complex_double, false, 4));
+  written.push_back(frf_record(UffOrdinate::complex_single, true, 7));
+  written.push_back(frf_record(UffOrdinate::real_double, false, 3));
+  written.push_back(frf_record(UffOrdinate::real_single, true, 8));
+  const std::string text = format_uff58b(written) + format_uff58({written[0]});
+  EXPECT_EQ(text.compare(0, 19, "    -1\n    58b     "), 0) << text.substr(0, 40);
+  const std::vector<Uff58Record> read = parse_uff58(text, "binary.uff");
+  ASSERT_EQ(read.size(), written.size() + 1);
+  for (std::size_t k = 0; k < written.size(); ++k) {
+    const Uff58Record &a = written[k], &b = read[k];
+    EXPECT_EQ(b.id_lines, a.id_lines) << k;
+    EXPECT_EQ(b.response_entity, a.response_entity);
+    EXPECT_EQ(b.reference_direction, a.reference_direction);
+    EXPECT_EQ(b.ordinate_type, a.ordinate_type) << k;
+    EXPECT_EQ(b.even, a.even) << k;
+    EXPECT_EQ(b.ordinate, a.ordinate);
+    EXPECT_EQ(b.denominator, a.denominator);
+    ASSERT_EQ(b.y.size(), a.y.size()) << k;
+    const bool dbl = a.ordinate_type == UffOrdinate::real_double ||
+                     a.ordinate_type == UffOrdinate::complex_double;
+    for (std::size_t i = 0; i < a.y.size(); ++i) {
+      if (dbl) {
+        EXPECT_EQ(b.y[i], a.y[i]) << k << " " << i;
+        if (!a.even) EXPECT_EQ(b.x[i], a.x[i]) << k << " " << i;
+      } else {
+        EXPECT_NEAR(b.y[i].real(), a.y[i].real(), 1e-7 * std::abs(a.y[i])) << k << " " << i;
+        EXPECT_NEAR(b.y[i].imag(), a.y[i].imag(), 1e-7 * std::abs(a.y[i])) << k << " " << i;
+      }
+      if (a.even) EXPECT_NEAR(b.x[i], a.x[i], 1e-15 * std::abs(a.x[i])) << k;
+    }
+  }
+  EXPECT_EQ(format_uff58({read.back()}), format_uff58({written[0]}));
+  // The writer refuses what it refuses in ASCII.
+  Uff58Record bad = written[0];
+  bad.y.pop_back();
+  EXPECT_THROW(format_uff58b({bad}), std::invalid_argument);
+}
+
 TEST(Uff58, RecordsInOtherToolsConventionsReadCorrectly) {
   const std::vector<Uff58Record> r = parse_uff58(kForeignFile, "foreign.uff");
   ASSERT_EQ(r.size(), 2u);
