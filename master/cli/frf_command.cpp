@@ -306,9 +306,9 @@ int run_frf(const FrfOptions& o) {
   if (sweep && (!(o.step > 0.0) || !std::isfinite(o.step))) {
     throw UsageError("--step must be positive, got " + std::to_string(o.step) + " s");
   }
-  if (sweep && (o.macro_step < 0.0 || !std::isfinite(o.macro_step) ||
-                (o.macro_step > 0.0 && std::abs(o.step / o.macro_step - std::round(o.step / o.macro_step)) > 1e-6 * o.step / o.macro_step) ||
-                o.macro_step > o.step)) {
+  const bool divides = o.macro_step > 0.0 && o.macro_step <= o.step &&
+                       std::abs(macro_steps_per_sample(o) * o.macro_step - o.step) <= 1e-9 * o.step;
+  if (sweep && !(o.macro_step == 0.0 || divides)) {
     std::ostringstream s;
     s << "--macro-step " << o.macro_step << " s must divide --step " << o.step
       << " s into a whole number of co-simulation steps (or be 0: automatic)";

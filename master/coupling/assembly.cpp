@@ -38,18 +38,6 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> orthogonal_pair(const Eigen::Vector3
   return {e1, e.cross(e1)};
 }
 
-SparseMatrix sparse_from(const BoolMatrix& p, const Eigen::MatrixXd* values) {
-  Triplets t;
-  for (Eigen::Index c = 0; c < p.cols(); ++c) {
-    for (Eigen::Index r = 0; r < p.rows(); ++r) {
-      if (p(r, c)) t.emplace_back(r, c, values ? (*values)(r, c) : 1.0);
-    }
-  }
-  SparseMatrix m(p.rows(), p.cols());
-  m.setFromTriplets(t.begin(), t.end());
-  return m;
-}
-
 SparseMatrix block_diagonal(const std::vector<SparseMatrix>& blocks, int rows, int cols) {
   Triplets t;
   int r0 = 0, c0 = 0;
@@ -67,14 +55,23 @@ SparseMatrix block_diagonal(const std::vector<SparseMatrix>& blocks, int rows, i
   return m;
 }
 
-// Appends the entries of v in the rows [r_first, r_first + rows), at (r_to + r - r_first, c_to + c):
-// one subsystem's block placed in the assembly's matrix (v holds its declared pattern,
-// LocalJacobian).
-void add_entries(Triplets& t, const SparseMatrix& v, int r_first, int rows, int r_to, int c_to) {
+// Appends the entries of v, at (r_to + r, c_to + c): one subsystem's block placed in the
+// assembly's matrix (v holds its declared pattern, LocalJacobian).
+void add_entries(Triplets& t, const SparseMatrix& v, int r_to, int c_to) {
   for (int c = 0; c < v.outerSize(); ++c) {
     for (SparseMatrix::InnerIterator it(v, c); it; ++it) {
-      const int r = static_cast<int>(it.row());
-      if (r >= r_first && r < r_first + rows) t.emplace_back(r_to + r - r_first, c_to + c, it.value());
+      t.emplace_back(r_to + static_cast<int>(it.row()), c_to + c, it.value());
+    }
+  }
+}
+
+// The output rows of dy/dx (12 per port: motion(6) then velocity(6)) split into the stacked
+// port motions' and velocities' rows (6 per port each), in one pass.
+void add_output_entries(Triplets& motion, Triplets& velocity, const SparseMatrix& dydx, int y_to, int c_to) {
+  for (int c = 0; c < dydx.outerSize(); ++c) {
+    for (SparseMatrix::InnerIterator it(dydx, c); it; ++it) {
+      const int r = static_cast<int>(it.row()), port = r / 12, within = r % 12;
+      (within < 6 ? motion : velocity).emplace_back(y_to + 6 * port + within % 6, c_to + c, it.value());
     }
   }
 }
@@ -248,15 +245,15 @@ Assembly::Assembly(std::vector<std::unique_ptr<Subsystem>> subsystems,
   for (const auto& s : subsystems_) {
     const LocalPattern& lp = s->pattern();
     const int np = static_cast<int>(s->ports().size());
-    pa.push_back(sparse_from(lp.dfdx, nullptr));
-    pbw.push_back(sparse_from(lp.dfdw, nullptr));
+    pa.push_back(on_pattern(lp.dfdx));
+    pbw.push_back(on_pattern(lp.dfdw));
     BoolMatrix mp(6 * np, s->num_states()), vp(6 * np, s->num_states());
     for (int k = 0; k < np; ++k) {
       mp.middleRows(6 * k, 6) = lp.dydx.middleRows(12 * k, 6);
       vp.middleRows(6 * k, 6) = lp.dydx.middleRows(12 * k + 6, 6);
     }
-    pcp.push_back(sparse_from(mp, nullptr));
-    pcv.push_back(sparse_from(vp, nullptr));
+    pcp.push_back(on_pattern(mp));
+    pcv.push_back(on_pattern(vp));
   }
   pattern_.bw = block_diagonal(pbw, n_, ny);
   pattern_.cp = block_diagonal(pcp, ny, n_);
@@ -407,12 +404,9 @@ AssemblyBlocks Assembly::blocks() {
   for (const auto& s : subsystems_) {
     const LocalJacobian j = s->jacobian();
     const int nx = s->num_states(), np = static_cast<int>(s->ports().size());
-    add_entries(ta, j.dfdx, 0, nx, x0, x0);
-    add_entries(tbw, j.dfdw, 0, nx, x0, y0);
-    for (int k = 0; k < np; ++k) {  // output rows per port: motion(6) then velocity(6)
-      add_entries(tcp, j.dydx, 12 * k, 6, y0 + 6 * k, x0);
-      add_entries(tcv, j.dydx, 12 * k + 6, 6, y0 + 6 * k, x0);
-    }
+    add_entries(ta, j.dfdx, x0, x0);
+    add_entries(tbw, j.dfdw, x0, y0);
+    add_output_entries(tcp, tcv, j.dydx, y0, x0);
     x0 += nx;
     y0 += 6 * np;
   }

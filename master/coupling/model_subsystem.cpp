@@ -157,20 +157,10 @@ LocalJacobian ModelSubsystem::jacobian() {
     }
   }
   // The declared pattern's entries, zeros included (LocalJacobian).
-  const auto on_pattern = [](const BoolMatrix& p, const Eigen::MatrixXd& v) {
-    std::vector<Eigen::Triplet<double>> t;
-    for (Eigen::Index c = 0; c < p.cols(); ++c) {
-      for (Eigen::Index r = 0; r < p.rows(); ++r) {
-        if (p(r, c)) t.emplace_back(static_cast<int>(r), static_cast<int>(c), v(r, c));
-      }
-    }
-    Eigen::SparseMatrix<double> m(p.rows(), p.cols());
-    m.setFromTriplets(t.begin(), t.end());
-    return m;
-  };
   const LocalPattern& lp = pattern();
-  return {on_pattern(lp.dfdx, j.topLeftCorner(nx, nx)), on_pattern(lp.dfdw, dfdw), on_pattern(lp.dydx, dydx),
-          on_pattern(lp.dydw, dydw)};
+  const Eigen::MatrixXd dfdx = j.topLeftCorner(nx, nx);
+  return {on_pattern(lp.dfdx, &dfdx), on_pattern(lp.dfdw, &dfdw), on_pattern(lp.dydx, &dydx),
+          on_pattern(lp.dydw, &dydw)};
 }
 
 void ModelSubsystem::cs_initialize(double t0, const Eigen::VectorXd& x0) {

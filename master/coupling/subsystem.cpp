@@ -4,6 +4,18 @@
 
 namespace mowersim::coupling {
 
+Eigen::SparseMatrix<double> on_pattern(const BoolMatrix& pattern, const Eigen::MatrixXd* values) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (Eigen::Index c = 0; c < pattern.cols(); ++c) {
+    for (Eigen::Index r = 0; r < pattern.rows(); ++r) {
+      if (pattern(r, c)) t.emplace_back(static_cast<int>(r), static_cast<int>(c), values ? (*values)(r, c) : 1.0);
+    }
+  }
+  Eigen::SparseMatrix<double> m(pattern.rows(), pattern.cols());
+  m.setFromTriplets(t.begin(), t.end());
+  return m;
+}
+
 int Subsystem::port_index(const std::string& port) const {
   const auto& p = ports();
   for (std::size_t i = 0; i < p.size(); ++i) {

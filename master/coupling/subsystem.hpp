@@ -50,6 +50,10 @@ struct LocalPattern {
   BoolMatrix dfdx, dfdw, dydx, dydw;
 };
 
+// The entries of `values` (1.0 without it) at the positions set in `pattern`, zeros included:
+// a block of LocalJacobian from a dense one, or a pattern as a sparse matrix.
+Eigen::SparseMatrix<double> on_pattern(const BoolMatrix& pattern, const Eigen::MatrixXd* values = nullptr);
+
 class Subsystem {
  public:
   virtual ~Subsystem() = default;

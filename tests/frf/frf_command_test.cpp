@@ -210,5 +210,27 @@ TEST(FrfCommand, UnknownProbeIsNamedAndNothingIsWritten) {
   EXPECT_TRUE(!fs::exists(dir / "out") || fs::is_empty(dir / "out"));
 }
 
+// A co-simulation macro step that does not divide the sampling step is refused by value before
+// any work; one that does is accepted (the run then fails only for want of a Shaker here).
+TEST(FrfCommand, MacroStepMustDivideTheSamplingStep) {
+  const fs::path dir = fs::temp_directory_path() / "mowersim_frf_command_macro_step_test";
+  fs::remove_all(dir);
+  const fs::path ssd = write_system(dir);
+  const auto error_of = [&](const std::string& macro) {
+    try {
+      run({"frf", ssd.string(), "--input", "P1", "--method", "sweep", "--coupling", "cosim", "--macro-step",
+           macro, "--out", (dir / "out").string()});
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  for (const std::string bad : {"0.0003", "0.002", "-0.0005"}) {
+    EXPECT_THAT(error_of(bad), ::testing::StartsWith("--macro-step ")) << bad;
+    EXPECT_THAT(error_of(bad), ::testing::HasSubstr(" s must divide --step 0.001 s")) << bad;
+  }
+  EXPECT_THAT(error_of("0.00025"), ::testing::Not(::testing::HasSubstr("--macro-step")));
+}
+
 }  // namespace
 }  // namespace mowersim::cli
