@@ -43,7 +43,7 @@ add_subdirectory(system)
 add_subdirectory(coupling)
 
 # FRF foundations (docs/frf.md): UFF dataset 58 files and the analytic FRF of the descriptor.
-add_library(mowersim_frf STATIC io/uff58.cpp analysis/frf.cpp analysis/h1.cpp)
+add_library(mowersim_frf STATIC io/uff58.cpp analysis/frf.cpp analysis/krylov_frf.cpp analysis/h1.cpp)
 target_link_libraries(mowersim_frf PUBLIC mowersim_analysis mowersim_coupling)
 
 # The `frf` command (master/cli/frf_command.hpp): registered by main.cpp through
@@ -63,5 +63,5 @@ target_link_libraries(mowersim_diagnose_cli PUBLIC mowersim_diagnosis mowersim_c
 
 # Numeric kernels, compiled without instrumentation in the sanitizer build (the readers and
 # the CLI around them keep it): root CMakeLists.txt, mowersim_numeric_kernel.
-mowersim_numeric_kernel(analysis/free_decay.cpp analysis/modal_id.cpp analysis/frf.cpp analysis/h1.cpp
+mowersim_numeric_kernel(analysis/free_decay.cpp analysis/modal_id.cpp analysis/frf.cpp analysis/krylov_frf.cpp analysis/h1.cpp
   diagnosis/modal_model.cpp diagnosis/causes.cpp)

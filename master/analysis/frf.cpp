@@ -1,5 +1,8 @@
 #include "master/analysis/frf.hpp"
 
+#include "master/analysis/hessenberg_solve.hpp"
+#include "master/analysis/krylov_frf.hpp"
+
 #include <Eigen/Dense>
 #include <Eigen/SparseLU>
 #include <cmath>
@@ -46,11 +49,12 @@ void scale(Eigen::MatrixXcd& h, FrfQuantity quantity, double w) {
   throw std::runtime_error(s.str());
 }
 
-using RowMajorComplex = Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+}  // namespace
 
-// Solves (s I - H) Z = R in place (R becomes Z) for upper Hessenberg H: Gaussian elimination
-// with partial pivoting between the two rows that can hold column k's entries (row k and k+1),
-// which keeps the Hessenberg form; O(r^2) per line. `m` is workspace.
+namespace detail {
+
+// Gaussian elimination with partial pivoting between the two rows that can hold column k's
+// entries (row k and k+1), which keeps the Hessenberg form.
 void hessenberg_solve(const RowMajorComplex& minus_h, double tiny, Complex s, double f,
                       RowMajorComplex& m, RowMajorComplex& r) {
   const Eigen::Index n = minus_h.rows();
@@ -74,6 +78,10 @@ void hessenberg_solve(const RowMajorComplex& minus_h, double tiny, Complex s, do
   }
   m.triangularView<Eigen::Upper>().solveInPlace(r);
 }
+
+}  // namespace detail
+
+namespace {
 
 FrfSet hessenberg_frf(const coupling::Descriptor& d, FrfSet out) {
   const int n = d.num_states, m = d.num_multipliers;
@@ -111,17 +119,17 @@ FrfSet hessenberg_frf(const coupling::Descriptor& d, FrfSet out) {
   }
   const Eigen::MatrixXd ar = basis.transpose() * a_red * basis;
   Eigen::HessenbergDecomposition<Eigen::MatrixXd> hd(ar);
-  const RowMajorComplex minus_h = (-Eigen::MatrixXd(hd.matrixH())).cast<Complex>();
+  const detail::RowMajorComplex minus_h = (-Eigen::MatrixXd(hd.matrixH())).cast<Complex>();
   const Eigen::MatrixXd q = hd.matrixQ();
   const Eigen::MatrixXcd b_h = (q.transpose() * basis.transpose() * b_red).cast<Complex>();
   const Eigen::MatrixXcd c_h = (cx * basis * q).cast<Complex>();
   // A pivot below 1e-14 of the largest entry of H (or of 1) counts as zero: singular line.
   const double tiny = 1e-14 * std::max(1.0, minus_h.cwiseAbs().maxCoeff());
-  RowMajorComplex work, z;
+  detail::RowMajorComplex work, z;
   for (double f : out.frequency_hz) {
     const double om = 2.0 * M_PI * f;
     z = b_h;
-    hessenberg_solve(minus_h, tiny, Complex(0.0, om), f, work, z);
+    detail::hessenberg_solve(minus_h, tiny, Complex(0.0, om), f, work, z);
     Eigen::MatrixXcd h = c_h * z;
     scale(h, out.quantity, om);
     out.h.push_back(std::move(h));
@@ -153,6 +161,7 @@ FrfSet analytic_frf(const coupling::Descriptor& d, const std::vector<double>& fr
   out.input_names = d.input_names;
   out.output_names = d.output_names;
   if (solver == FrfSolver::hessenberg) return hessenberg_frf(d, std::move(out));
+  if (solver == FrfSolver::krylov) return krylov_frf(d, frequency_hz, quantity);
   // E and A on the union pattern of both (explicit zeros kept), so that the values of
   // jw E - A can be written straight into one matrix whose pattern never changes.
   const ComplexSparse e = d.e.cast<Complex>(), a = d.a.cast<Complex>();

@@ -25,7 +25,9 @@ namespace mowersim::analysis {
 //   it: x' = P A_x x + P B_x u, P = I - W (Dv W)^-1 Dv, Dp W = 0 required), reduced to upper
 //   Hessenberg form A_N = Q H Q^T (Laub 1981); then per line one O(r^2) elimination of
 //   (jw I - H) with adjacent-row pivoting. Needs a mechanical descriptor (throws otherwise).
-enum class FrfSolver { sparse_lu, hessenberg };
+// krylov: an adaptive rational Krylov reduction of the descriptor (krylov_frf.hpp), converged to
+//   1e-7 between successive reduced models; a few sparse LUs for the whole band.
+enum class FrfSolver { sparse_lu, hessenberg, krylov };
 
 
 struct FrfSet {

@@ -1,5 +1,6 @@
 #include "master/cli/frf_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 
 #include "master/analysis/frf.hpp"
+#include "master/analysis/krylov_frf.hpp"
 #include "master/analysis/h1.hpp"
 #include "master/cli/checks.hpp"
 #include "master/cli/commands.hpp"
@@ -288,6 +290,58 @@ std::vector<std::vector<Complex>> modal_frf(const coupling::Descriptor& d,
   return curves;
 }
 
+// The analytic FRF by the rational Krylov reduction (analysis::krylov_frf, docs/frf.md,
+// "Krylov"), then the exact solve (sparse LU) at three lines: the first, the last and the one
+// where the reduced model changed most in its last growth; the largest |H_krylov - H_exact| /
+// |H_exact| there goes into `words` with the basis size and the time of each part.
+std::vector<std::vector<Complex>> krylov_frf(const coupling::Descriptor& d,
+                                             const std::vector<double>& lines,
+                                             const std::vector<int>& outputs,
+                                             analysis::FrfQuantity quantity, std::string& words) {
+  const auto t0 = std::chrono::steady_clock::now();
+  analysis::KrylovReport report;
+  const analysis::FrfSet frf =
+      analysis::krylov_frf(d, lines, analysis::FrfQuantity::receptance, {}, &report);
+  std::vector<std::vector<Complex>> curves;
+  for (int p : outputs) {
+    std::vector<Complex> c = frf.curve(p, 0);
+    for (std::size_t i = 0; i < lines.size(); ++i)
+      c[i] *= analysis::from_receptance(quantity, 2 * std::numbers::pi * lines[i]);
+    curves.push_back(std::move(c));
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  std::vector<std::size_t> at = {0, report.last_change_line, lines.size() - 1};
+  std::sort(at.begin(), at.end());
+  at.erase(std::unique(at.begin(), at.end()), at.end());
+  std::vector<double> check;
+  for (std::size_t i : at) check.push_back(lines[i]);
+  const analysis::FrfSet exact =
+      analysis::analytic_frf(d, check, analysis::FrfQuantity::receptance, analysis::FrfSolver::sparse_lu);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    for (int p : outputs) {
+      const Complex e = exact.h[i](p, 0);
+      if (std::abs(e) > 0.0) worst = std::max(worst, std::abs(frf.h[at[i]](p, 0) - e) / std::abs(e));
+    }
+  }
+  const auto t2 = std::chrono::steady_clock::now();
+  auto ms = [](auto a, auto b) { return 1e3 * std::chrono::duration<double>(b - a).count(); };
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "analytic (krylov: %d vectors at the shift %.4g 1/s, %d solves, last change %.2g, "
+                "%.0f ms; against the exact solve at %zu lines the largest |dH|/|H| is %.2g, %.0f ms)",
+                report.dimension, report.shift, report.solves, report.last_change, ms(t0, t1),
+                check.size(), worst, ms(t1, t2));
+  words = buf;
+  if (worst > 1e-3) {
+    std::fprintf(stderr,
+                 "mowersim: warning: the Krylov FRF differs from the exact solve by up to %.2g "
+                 "(|dH|/|H|) at the check lines; --solver sparse_lu gives the exact one\n",
+                 worst);
+  }
+  return curves;
+}
+
 }  // namespace
 
 int run_frf(const FrfOptions& o) {
@@ -388,6 +442,8 @@ int run_frf(const FrfOptions& o) {
     result.lines = lines;
     if (o.solver == "modal") {
       result.curves = modal_frf(d, lines, outputs, quantity, o.fmax_hz, result.method_words);
+    } else if (o.solver == "krylov") {
+      result.curves = krylov_frf(d, lines, outputs, quantity, result.method_words);
     } else {
       const analysis::FrfSolver solver =
           o.solver == "sparse_lu" ? analysis::FrfSolver::sparse_lu : analysis::FrfSolver::hessenberg;
@@ -496,10 +552,11 @@ void add_frf_command(CLI::App& app, FrfOptions& options, CLI::App*& cmd) {
       ->capture_default_str();
   cmd->add_option(
          "--solver", o->solver,
-         "analytic: hessenberg (one reduction, O(n^2) per line), sparse_lu (one sparse LU per "
-         "line), both exact; or modal (modes to max(8 fmax, 400 Hz) + residual, checked against "
-         "the exact solve at 5 lines)")
-      ->check(CLI::IsMember({"hessenberg", "sparse_lu", "modal"}))
+         "analytic: krylov (a rational Krylov reduction converged to 1e-4 over the lines, "
+         "checked against the exact solve at 3 lines), hessenberg (one reduction, O(n^2) per "
+         "line), sparse_lu (one sparse LU per line), both exact; or modal (modes to max(8 fmax, "
+         "400 Hz) + residual, checked against the exact solve at 5 lines)")
+      ->check(CLI::IsMember({"krylov", "hessenberg", "sparse_lu", "modal"}))
       ->capture_default_str();
   cmd->add_option("--quantity", o->quantity, "receptance, mobility or accelerance")
       ->check(CLI::IsMember({"receptance", "mobility", "accelerance"}))

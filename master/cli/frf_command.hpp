@@ -17,7 +17,7 @@ struct FrfOptions {
   double fmin_hz = 1.0, fmax_hz = 50.0;  // band
   double resolution_hz = 0.05;           // line spacing (E13.5 holds it exactly in UFF)
   std::string method = "analytic";       // analytic | sweep
-  std::string solver = "hessenberg";     // hessenberg | sparse_lu (master/analysis/frf.hpp) | modal
+  std::string solver = "krylov";  // krylov | hessenberg | sparse_lu (master/analysis/frf.hpp) | modal
   std::string quantity = "mobility";     // receptance | mobility | accelerance
   std::filesystem::path out = "out/frf";
   std::string uff_format = "ascii";      // ascii (dataset 58) | binary (dataset 58b)

@@ -14,10 +14,11 @@ add_library(mowersim_coupling STATIC
   cosimulation.cpp
   linearization.cpp
   modal.cpp
+  equilibration.cpp
 )
 # fmu_subsystem.cpp (the calls into FMUs) stays instrumented in the sanitizer build.
 mowersim_numeric_kernel(assembly.cpp statics.cpp strong_coupling.cpp cosimulation.cpp linearization.cpp
-  modal.cpp)
+  modal.cpp equilibration.cpp)
 target_include_directories(mowersim_coupling PUBLIC ${PROJECT_SOURCE_DIR} ${KLU_INCLUDE_DIR})
 target_link_libraries(mowersim_coupling PUBLIC
   mowersim_import mowersim_analysis mowersim_core mowersim_rigid_body mowersim_tire mowersim_beam

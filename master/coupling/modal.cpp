@@ -1,5 +1,7 @@
 #include "master/coupling/modal.hpp"
 
+#include "master/coupling/equilibration.hpp"
+
 #include <Eigen/Dense>
 #include <Eigen/KLUSupport>
 #include <Eigen/SparseLU>
@@ -18,37 +20,6 @@ namespace mowersim::coupling {
 namespace {
 
 using Complex = std::complex<double>;
-
-// Row and column scaling of a sparse matrix by Ruiz's iteration (each pass divides rows and
-// columns by the square root of their largest entry): the descriptor's rows span K / m ~ 1e12
-// (accelerations of light beam nodes) next to the unit rows q' = v and the constraint rows, and
-// an unscaled LU picks poor pivots (the low modes came out with 1 % errors and spurious real
-// eigenvalues). Returns the scaled matrix, dr and dc such that scaled = diag(dr) m diag(dc).
-struct Scaled {
-  SparseMatrix m;
-  Eigen::VectorXd dr, dc;
-};
-Scaled equilibrate(const SparseMatrix& m, int passes = 8) {
-  Scaled s{m, Eigen::VectorXd::Ones(m.rows()), Eigen::VectorXd::Ones(m.cols())};
-  for (int pass = 0; pass < passes; ++pass) {
-    Eigen::VectorXd rmax = Eigen::VectorXd::Zero(m.rows()), cmax = Eigen::VectorXd::Zero(m.cols());
-    for (int c = 0; c < s.m.outerSize(); ++c) {
-      for (SparseMatrix::InnerIterator it(s.m, c); it; ++it) {
-        const double v = std::abs(it.value());
-        rmax[it.row()] = std::max(rmax[it.row()], v);
-        cmax[c] = std::max(cmax[c], v);
-      }
-    }
-    Eigen::VectorXd r = Eigen::VectorXd::Ones(m.rows()), k = Eigen::VectorXd::Ones(m.cols());
-    for (int i = 0; i < r.size(); ++i) if (rmax[i] > 0) r[i] = 1.0 / std::sqrt(rmax[i]);
-    for (int i = 0; i < k.size(); ++i) if (cmax[i] > 0) k[i] = 1.0 / std::sqrt(cmax[i]);
-    s.m = r.asDiagonal() * s.m * k.asDiagonal();
-    s.dr = s.dr.cwiseProduct(r);
-    s.dc = s.dc.cwiseProduct(k);
-  }
-  s.m.makeCompressed();
-  return s;
-}
 
 // y = (A - sigma E)^-1 E x: the shift-invert operator of the pencil, for Spectra. The LU is KLU's
 // (SuiteSparse; Eigen's SparseLU took twice as long per solve) of the equilibrated matrix, with

@@ -159,6 +159,44 @@ TEST(ModalModel, FrfCommandModalSolverMatchesTheExactSolveOnTheVehicle) {
   fs::remove_all(dir);
 }
 
+// `mowersim frf` with its default solver, the rational Krylov reduction (docs/frf.md, "Krylov"),
+// on 921 lines 2 .. 48 Hz, against the exact per-line sparse LU of the same command at every
+// 25th of them (37 lines, 37.00 Hz among them: P6's deepest anti-resonance, -103 dB, where the
+// Hessenberg solver is 3.9e-3 off).
+TEST(KrylovFrf, FrfCommandDefaultSolverMatchesTheExactSolveOnTheVehicle) {
+  const fs::path dir = scratch("frf_krylov");
+  std::vector<std::vector<std::complex<double>>> h[2];
+  const char* solvers[] = {"krylov", "sparse_lu"};
+  for (int s = 0; s < 2; ++s) {
+    cli::FrfOptions o;
+    o.ssd = kVehicle;
+    o.fmin_hz = 2.0;
+    o.fmax_hz = 48.0;
+    o.resolution_hz = s == 0 ? 0.05 : 1.25;
+    o.quantity = "receptance";
+    o.solver = solvers[s];
+    o.out = dir / solvers[s];
+    ASSERT_EQ(cli::run_frf(o), 0);
+    for (const auto& rec : io::read_uff58(o.out / "frf.uff")) h[s].push_back(rec.y);
+  }
+  EXPECT_EQ(cli::FrfOptions().solver, "krylov");
+  ASSERT_EQ(h[0].size(), 6u);
+  ASSERT_EQ(h[1].size(), 6u);
+  double worst = 0.0;
+  for (int p = 0; p < 6; ++p) {
+    ASSERT_EQ(h[0][p].size(), 921u);
+    ASSERT_EQ(h[1][p].size(), 37u);
+    for (std::size_t i = 0; i < h[1][p].size(); ++i) {
+      const auto k = h[0][p][25 * i], e = h[1][p][i];
+      worst = std::max(worst, std::abs(k - e) / std::abs(e));
+    }
+  }
+  // The reduction stops when no line changes by 1e-4 (of max(|H|, 1e-6 peak)) between two
+  // successive bases; measured against the exact solve: 6.4e-5 at most over 1000 lines.
+  EXPECT_LT(worst, 1e-4);
+  fs::remove_all(dir);
+}
+
 TEST(Causes, ReducedAddedMassOnARailMatchesTheExtendedSystem) {
   // 4 kg at a mid-rail node: Rayleigh-Ritz on 200 Hz of modes, 0.5 % (the local static
   // deformation under the mass is what the truncated modes would add).

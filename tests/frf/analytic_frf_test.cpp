@@ -67,10 +67,10 @@ coupling::Descriptor linearized(Assembly& a, double tire_z_guess) {
   return coupling::linearize(a, 0.0, eq.x, eq.lambda);
 }
 
-// Both solvers must give the closed forms.
-constexpr FrfSolver kSolvers[] = {FrfSolver::sparse_lu, FrfSolver::hessenberg};
+// Every solver must give the closed forms (the Krylov basis spans these small state spaces).
+constexpr FrfSolver kSolvers[] = {FrfSolver::sparse_lu, FrfSolver::hessenberg, FrfSolver::krylov};
 const char* solver_name(FrfSolver s) {
-  return s == FrfSolver::sparse_lu ? "sparse_lu" : "hessenberg";
+  return s == FrfSolver::sparse_lu ? "sparse_lu" : s == FrfSolver::hessenberg ? "hessenberg" : "krylov";
 }
 
 // The LU of a few dozen unknowns loses a few digits at most: 1e-10 relative to |H|.
@@ -191,6 +191,23 @@ TEST(AnalyticFrf, UndampedPoleAndBadLinesAreRefusedByName) {
   // 0 Hz: the tire's free longitudinal, tilt and spin DOF make jw E - A singular.
   try {
     analytic_frf(d, {0.0});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("jw E - A is singular at 0 Hz"));
+  }
+  // The Krylov basis holds only what the input excites: the vertical force does not reach the
+  // free DOF, and its 0 Hz line is the static compliance 1 / k. A longitudinal force does, and
+  // its 0 Hz line is refused.
+  const FrfSet vertical = analytic_frf(d, {0.0, 1.0}, FrfQuantity::receptance, FrfSolver::krylov);
+  EXPECT_NEAR(std::abs(vertical.h[0](0, 0) - 1.0 / kK1), 0.0, kRelative / kK1);
+  std::vector<std::unique_ptr<coupling::Subsystem>> free_subs;
+  free_subs.push_back(tire());
+  system::ProbeSpec along_x = probe("P1", "tire", "hub");
+  along_x.direction = Eigen::Vector3d::UnitX();
+  Assembly free_a(std::move(free_subs), {}, {along_x});
+  const coupling::Descriptor free_d = linearized(free_a, -kM1 * 9.80665 / kK1);
+  try {
+    analytic_frf(free_d, {0.0, 1.0}, FrfQuantity::receptance, FrfSolver::krylov);
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("jw E - A is singular at 0 Hz"));
