@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,13 +17,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh folder under the test's temporary directory, removed at the end of the test.
+// A fresh folder under the test's temporary directory, removed at the end of the test. Named
+// by the test and the process too: ctest -j2 runs the CorruptResource tests, which share a
+// fixture, side by side, and one folder for both made them fail each other.
 class TempDir {
  public:
   explicit TempDir(const std::string& name)
       : path_(fs::temp_directory_path() /
               ("mowersim_plate_" + name + "_" +
-               std::to_string(::testing::UnitTest::GetInstance()->random_seed()))) {
+               ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+               std::to_string(::getpid()))) {
     fs::remove_all(path_);
     fs::create_directories(path_);
   }
