@@ -1,4 +1,6 @@
 # The generic FMI 2.0 layer and the rule that turns a component into <Name>.fmu.
+# ziptool (Debian package ziptool, scripts/install-deps) stores each FMU's library uncompressed.
+find_program(MOWERSIM_ZIPTOOL ziptool REQUIRED)
 add_library(mowersim_fmi_description STATIC adapter/model_description.cpp)
 target_link_libraries(mowersim_fmi_description PUBLIC mowersim_core)
 
@@ -68,8 +70,11 @@ function(mowersim_add_fmu NAME)
     ${copy_resources}
     COMMAND ${CMAKE_COMMAND} -E rm -f ${MOWERSIM_FMU_DIR}/${NAME}.fmu.tmp
     COMMAND ${CMAKE_COMMAND} -E chdir ${stage} ${CMAKE_COMMAND} -E tar cf ../${NAME}.fmu.tmp --format=zip ${contents}
+    COMMAND ${CMAKE_COMMAND} -DZIPTOOL=${MOWERSIM_ZIPTOOL} -DARCHIVE=${MOWERSIM_FMU_DIR}/${NAME}.fmu.tmp
+      -DENTRY=binaries/linux64/${NAME}.so -P ${CMAKE_CURRENT_SOURCE_DIR}/store_binary.cmake
     COMMAND ${CMAKE_COMMAND} -E rename ${MOWERSIM_FMU_DIR}/${NAME}.fmu.tmp ${MOWERSIM_FMU_DIR}/${NAME}.fmu
     DEPENDS ${NAME} ${stage}/modelDescription.xml ${ARG_RESOURCES_DEPENDS}
+      ${CMAKE_CURRENT_SOURCE_DIR}/store_binary.cmake
     COMMENT "Packing ${NAME}.fmu")
   add_custom_target(${NAME}_fmu ALL DEPENDS ${MOWERSIM_FMU_DIR}/${NAME}.fmu)
 

@@ -362,9 +362,11 @@ int modes(const ModesOptions& o) {
   io::write_file_atomically(o.out / "modes.csv", modes_csv(s));
   io::write_file_atomically(o.out / "modes.json", j.dump(1) + "\n");
   io::write_file_atomically(o.out / "summary.txt", report.str());
-  // The page of these results (docs/report.md), from the files just written.
+  // The page of these results (docs/report.md), from the files just written (modes.json from
+  // memory: the same content, without parsing its megabyte again).
   report::ReportOptions page;
   page.reference = o.reference;
+  page.first_modes_json = &j;
   report::write_report({o.out}, o.out / "report.html", page);
   std::fputs(report.str().c_str(), stdout);
   std::printf("results written to %s (report.html: the page)\n", o.out.c_str());

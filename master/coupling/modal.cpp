@@ -23,11 +23,10 @@ using Complex = std::complex<double>;
 
 // y = (A - sigma E)^-1 E x: the shift-invert operator of the pencil, for Spectra. The LU is KLU's
 // (SuiteSparse; Eigen's SparseLU took twice as long per solve) of the equilibrated matrix, with
-// COLAMD, no block triangular form and a pivot tolerance of 0.1 (KLU's defaults, AMD, BTF and
-// 0.001, gave a factorization whose solves moved the MTR 122's frequencies by 1.6e-5 and damping
-// ratios by 3e-4 against the dense solver, and needed a step of iterative refinement per
-// solve). A solve whose scaled residual is above 1e-11 of its right-hand side still gets one
-// refinement step (docs/modes.md).
+// one step of iterative refinement per solve: without it the MTR 122's frequencies move by 1.6e-5
+// and damping ratios by 3e-4 against the dense solver; with one, 3e-8 and 7e-7 (two: 1e-8 and
+// 1.4e-6, the dense solver's own rounding; docs/modes.md). `perform_op_coarse` skips the
+// refinement, for the deflated search, which only has to tell whether an eigenvalue is missing.
 class ShiftInvertOperator {
  public:
   using Scalar = double;
@@ -35,9 +34,8 @@ class ShiftInvertOperator {
     k_ = a - sigma * e;
     k_.makeCompressed();
     scaled_ = equilibrate(k_);
-    lu_.kluCommon().ordering = 1;  // COLAMD
-    lu_.kluCommon().btf = 0;
-    lu_.kluCommon().tol = 0.1;
+    lu_.kluCommon().ordering = 1;  // COLAMD (not AMD), and no block triangular form: 10 %
+    lu_.kluCommon().btf = 0;       // faster on the MTR 122, as accurate
     lu_.analyzePattern(scaled_.m);
     lu_.factorize(scaled_.m);
     if (lu_.info() != Eigen::Success) {
@@ -51,18 +49,19 @@ class ShiftInvertOperator {
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const {
     const Eigen::VectorXd& dr = scaled_.dr;
     const Eigen::VectorXd& dc = scaled_.dc;
-    const Eigen::VectorXd bs = dr.cwiseProduct(b);
-    Eigen::VectorXd y = dc.cwiseProduct(lu_.solve(bs));
-    const Eigen::VectorXd rs = dr.cwiseProduct(b - k_ * y);
-    if (rs.lpNorm<Eigen::Infinity>() <= 1e-11 * bs.lpNorm<Eigen::Infinity>()) return y;
-    ++refinements_;
-    return y + dc.cwiseProduct(lu_.solve(rs));
+    Eigen::VectorXd y = dc.cwiseProduct(lu_.solve(dr.cwiseProduct(b)));
+    const Eigen::VectorXd r = b - k_ * y;
+    return y + dc.cwiseProduct(lu_.solve(dr.cwiseProduct(r)));
   }
-  int refinements() const { return refinements_; }
   void perform_op(const double* x_in, double* y_out) const {
     Eigen::Map<const Eigen::VectorXd> x(x_in, e_.cols());
     Eigen::Map<Eigen::VectorXd> y(y_out, e_.rows());
     y = solve(e_ * x);
+  }
+  void perform_op_coarse(const double* x_in, double* y_out) const {
+    Eigen::Map<const Eigen::VectorXd> x(x_in, e_.cols());
+    Eigen::Map<Eigen::VectorXd> y(y_out, e_.rows());
+    y = scaled_.dc.cwiseProduct(lu_.solve(scaled_.dr.cwiseProduct(e_ * x)));
   }
   const Scaled& scaling() const { return scaled_; }
 
@@ -71,7 +70,6 @@ class ShiftInvertOperator {
   SparseMatrix k_;
   Scaled scaled_;
   Eigen::KLU<SparseMatrix> lu_;
-  mutable int refinements_ = 0;
 };
 
 // P T P with T the shift-invert operator and P = I - Q Q^T (Q orthonormal): T deflated of an
@@ -88,7 +86,7 @@ class DeflatedOperator {
     Eigen::Map<Eigen::VectorXd> y(y_out, op_.rows());
     Eigen::VectorXd px = x - q_ * (q_.transpose() * x);
     Eigen::VectorXd t(op_.rows());
-    op_.perform_op(px.data(), t.data());
+    op_.perform_op_coarse(px.data(), t.data());
     y = t - q_ * (q_.transpose() * t);
   }
 
@@ -187,7 +185,7 @@ std::vector<Mode> sparse_modes(const Descriptor& d, SparseModalOptions o, Sparse
     }
     const Eigen::VectorXcd nu = eigs.eigenvalues();
     const Eigen::MatrixXcd vec = eigs.eigenvectors();
-    if (stats) *stats = {nev, static_cast<int>(eigs.num_operations()), static_cast<int>(eigs.num_iterations()), size, 0};
+    if (stats) *stats = {nev, static_cast<int>(eigs.num_operations()), static_cast<int>(eigs.num_iterations()), size};
     double farthest = 0.0;
     for (int i = 0; i < nu.size(); ++i) farthest = std::max(farthest, 1.0 / std::abs(nu[i]));
     const bool covered = farthest > band + std::abs(o.shift);
@@ -242,7 +240,6 @@ std::vector<Mode> sparse_modes(const Descriptor& d, SparseModalOptions o, Sparse
         found.conservativeResize(size, found.cols() + added.cols());
         found.rightCols(added.cols()) = added;
       }
-      if (stats) stats->refinements = op.refinements();
       std::sort(out.begin(), out.end(), [](const Mode& a, const Mode& b) {
         return std::abs(a.eigenvalue) < std::abs(b.eigenvalue);
       });

@@ -31,7 +31,6 @@ struct SparseModalOptions {
 struct SparseModalStats {
   int requested = 0, operations = 0, restarts = 0;  // last Arnoldi run
   int size = 0;  // n + m
-  int refinements = 0;  // solves that needed a step of iterative refinement, all runs
 };
 
 // Modes with |s| <= 2 pi fmax_hz, sorted by |s|, complex pairs once (Im s >= 0). Each has its

@@ -85,22 +85,83 @@ Scaling equilibrate(const SparseMatrix& j, int passes) {
 // ~ sigma_max / delta, not squared as the normal equations'. Each refinement multiplies the
 // error along a right singular vector of Js by delta^2 / (sigma^2 + delta^2): null directions
 // keep d_0's zero, directions with sigma >> delta converge in a few refinements.
+//
+// With `eliminate`, the rows with a single non-zero, each in a column of its own (q' = v: the
+// velocity is its step's only unknown), are solved first and taken out: with rows R1 and their
+// columns C1, Js(R1, C1) = D is diagonal and Js(R1, C2) = 0, so d1 = D^-1 b1 whatever d2 is,
+// and the minimum-norm d2 solves Js(R2, C2) d2 = b2 - Js(R2, C1) d1. The same solution, from an
+// augmented matrix of half the size on the MTR 122 (815 of its 1799 rows are such rows).
 class RegularizedSolver {
  public:
-  RegularizedSolver(const SparseMatrix& js, double delta) : n_(js.rows()), delta_(delta) {
-    Triplets t;
-    t.reserve(static_cast<std::size_t>(2 * js.nonZeros() + 2 * n_));
-    for (int c = 0; c < js.outerSize(); ++c) {
-      for (SparseMatrix::InnerIterator it(js, c); it; ++it) {
-        t.emplace_back(it.row(), n_ + c, it.value());  // Js
-        t.emplace_back(n_ + c, it.row(), it.value());  // Js^T
+  RegularizedSolver(const SparseMatrix& js, double delta, bool eliminate)
+      : n_(js.rows()), delta_(delta), reduced_(eliminate) {
+    std::vector<int> pivot_col(static_cast<std::size_t>(n_), -1);  // per row, -1: kept
+    if (eliminate) {
+      const SparseMatrix jt = js.transpose();  // rows as columns
+      std::vector<char> taken(static_cast<std::size_t>(js.cols()), 0);
+      for (int r = 0; r < jt.outerSize(); ++r) {
+        int count = 0, col = -1;
+        for (SparseMatrix::InnerIterator it(jt, r); it; ++it) {
+          if (it.value() != 0.0) {
+            ++count;
+            col = static_cast<int>(it.row());
+          }
+        }
+        if (count == 1 && !taken[static_cast<std::size_t>(col)]) {
+          taken[static_cast<std::size_t>(col)] = 1;
+          pivot_col[static_cast<std::size_t>(r)] = col;
+        }
       }
     }
-    for (Eigen::Index i = 0; i < n_; ++i) {
-      t.emplace_back(i, i, delta);
-      t.emplace_back(n_ + i, n_ + i, -delta);
+    // Kept rows and columns, numbered in order.
+    std::vector<int> col_index(static_cast<std::size_t>(js.cols()), 0);
+    std::vector<char> col_elim(static_cast<std::size_t>(js.cols()), 0);
+    for (Eigen::Index r = 0; r < n_; ++r) {
+      const int c = pivot_col[static_cast<std::size_t>(r)];
+      if (c >= 0) {
+        col_elim[static_cast<std::size_t>(c)] = 1;
+        elim_rows_.push_back(static_cast<int>(r));
+        elim_cols_.push_back(c);
+      } else {
+        kept_rows_.push_back(static_cast<int>(r));
+      }
     }
-    SparseMatrix k(2 * n_, 2 * n_);
+    for (Eigen::Index c = 0; c < js.cols(); ++c) {
+      if (!col_elim[static_cast<std::size_t>(c)]) {
+        col_index[static_cast<std::size_t>(c)] = static_cast<int>(kept_cols_.size());
+        kept_cols_.push_back(static_cast<int>(c));
+      }
+    }
+    std::vector<int> row_index(static_cast<std::size_t>(n_), -1);
+    for (std::size_t k = 0; k < kept_rows_.size(); ++k) row_index[static_cast<std::size_t>(kept_rows_[k])] = static_cast<int>(k);
+    std::vector<int> elim_index(static_cast<std::size_t>(js.cols()), -1);
+    for (std::size_t k = 0; k < elim_cols_.size(); ++k) elim_index[static_cast<std::size_t>(elim_cols_[k])] = static_cast<int>(k);
+    pivots_.resize(static_cast<Eigen::Index>(elim_rows_.size()));
+    const Eigen::Index n2 = static_cast<Eigen::Index>(kept_rows_.size());
+    Triplets t, x;
+    t.reserve(static_cast<std::size_t>(2 * js.nonZeros() + 2 * n2));
+    for (int c = 0; c < js.outerSize(); ++c) {
+      for (SparseMatrix::InnerIterator it(js, c); it; ++it) {
+        const int r = static_cast<int>(it.row());
+        const int rk = row_index[static_cast<std::size_t>(r)];
+        if (rk < 0) {  // an eliminated row: its one non-zero is the pivot
+          if (it.value() != 0.0) pivots_[elim_index[static_cast<std::size_t>(c)]] = it.value();
+        } else if (col_elim[static_cast<std::size_t>(c)]) {
+          x.emplace_back(rk, elim_index[static_cast<std::size_t>(c)], it.value());
+        } else {
+          const int ck = col_index[static_cast<std::size_t>(c)];
+          t.emplace_back(rk, n2 + ck, it.value());  // Js(R2, C2)
+          t.emplace_back(n2 + ck, rk, it.value());  // its transpose
+        }
+      }
+    }
+    for (Eigen::Index i = 0; i < n2; ++i) {
+      t.emplace_back(i, i, delta);
+      t.emplace_back(n2 + i, n2 + i, -delta);
+    }
+    coupling_ = SparseMatrix(n2, static_cast<Eigen::Index>(elim_cols_.size()));
+    coupling_.setFromTriplets(x.begin(), x.end());
+    SparseMatrix k(2 * n2, 2 * n2);
     k.setFromTriplets(t.begin(), t.end());
     lu_.analyzePattern(k);
     lu_.factorize(k);
@@ -112,28 +173,38 @@ class RegularizedSolver {
 
   // d with Js d = b in the least-squares sense, of minimum norm; `count` += solves done.
   Eigen::VectorXd solve(const Eigen::VectorXd& b, int max_refinements, int& count) {
-    Eigen::VectorXd d = Eigen::VectorXd::Zero(n_), rhs(2 * n_);
-    rhs.head(n_) = b;
+    const Eigen::Index n1 = static_cast<Eigen::Index>(elim_rows_.size());
+    const Eigen::Index n2 = static_cast<Eigen::Index>(kept_rows_.size());
+    Eigen::VectorXd d1(n1), b2(n2);
+    for (Eigen::Index k = 0; k < n1; ++k) d1[k] = b[elim_rows_[static_cast<std::size_t>(k)]] / pivots_[k];
+    for (Eigen::Index k = 0; k < n2; ++k) b2[k] = b[kept_rows_[static_cast<std::size_t>(k)]];
+    if (n1 > 0) b2 -= coupling_ * d1;
+    Eigen::VectorXd d2 = Eigen::VectorXd::Zero(n2), rhs(2 * n2);
+    rhs.head(n2) = b2;
     double previous = std::numeric_limits<double>::infinity();
     for (int k = 0; k < max_refinements; ++k) {
-      rhs.tail(n_) = -delta_ * d;
-      const Eigen::VectorXd next = lu_.solve(rhs).tail(n_);
-      const double change = (next - d).cwiseAbs().maxCoeff();
-      d = next;
+      rhs.tail(n2) = -delta_ * d2;
+      const Eigen::VectorXd next = lu_.solve(rhs).tail(n2);
+      const double change = (next - d2).cwiseAbs().maxCoeff();
+      d2 = next;
       ++count;
       // Done at a few eps of the solution, or when the change no longer halves: the rounding
       // floor of the solves (~1e-8 of d at condition 1e12 on the MTR 122), or directions
       // with sigma below ~delta (error factor delta^2 / (sigma^2 + delta^2) > 1/2), which are
       // then left as floating.
-      if (change <= 1e-14 * d.cwiseAbs().maxCoeff() || change > 0.5 * previous) break;
+      if (change <= 1e-14 * d2.cwiseAbs().maxCoeff() || change > 0.5 * previous) break;
       previous = change;
     }
+    Eigen::VectorXd d(n_);
+    for (Eigen::Index k = 0; k < n1; ++k) d[elim_cols_[static_cast<std::size_t>(k)]] = d1[k];
+    for (Eigen::Index k = 0; k < n2; ++k) d[kept_cols_[static_cast<std::size_t>(k)]] = d2[k];
     return d;
   }
 
   // (Js^T Js + delta^2 I)^-1 c, normalized: one step of inverse iteration towards the null
-  // space of Js.
+  // space of Js. Only without elimination (the error path builds such a solver).
   Eigen::VectorXd inverse_iteration(const Eigen::VectorXd& c) {
+    if (reduced_) throw std::logic_error("RegularizedSolver::inverse_iteration after elimination");
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * n_);
     rhs.tail(n_) = c;  // [delta s + Js d = 0; Js^T s - delta d = c] => d ~ (Js^T Js + delta^2)^-1 c
     Eigen::VectorXd d = lu_.solve(rhs).tail(n_);
@@ -144,6 +215,10 @@ class RegularizedSolver {
  private:
   Eigen::Index n_;
   double delta_;
+  bool reduced_;
+  std::vector<int> elim_rows_, elim_cols_, kept_rows_, kept_cols_;
+  Eigen::VectorXd pivots_;
+  SparseMatrix coupling_;  // Js(R2, C1)
   Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu_;
 };
 
@@ -197,7 +272,7 @@ int position_of(const SparseMatrix& j, int velocity, int n) {
 // from the null vector of J that the unbalanced rows excite (inverse iteration seeded with the
 // residual's rows mapped to their position states).
 [[noreturn]] void throw_not_carried(Assembly& a, const SparseMatrix& j, const Scaling& s,
-                                    RegularizedSolver& solver, const Eigen::VectorXd& r,
+                                    double delta, const Eigen::VectorXd& r,
                                     const RowTest& worst, int iterations) {
   const int n = a.num_states();
   std::ostringstream msg;
@@ -221,6 +296,8 @@ int position_of(const SparseMatrix& j, int velocity, int n) {
     seed[q >= 0 ? q : i] += scaled[i];
   }
   Eigen::VectorXd v = seed;
+  RegularizedSolver solver(SparseMatrix(s.rows.asDiagonal() * j * s.cols.asDiagonal()), delta,
+                           false);
   for (int k = 0; k < 3; ++k) v = solver.inverse_iteration(v);
   // In physical units (m, rad), the largest position entries name the direction.
   const Eigen::VectorXd motion = s.cols.head(n).cwiseProduct(v.head(n)).cwiseAbs();
@@ -298,7 +375,7 @@ StaticEquilibrium solve_static_equilibrium(Assembly& assembly, const Eigen::Vect
       // the Newton matrix cannot reach (its left null space), a load nothing carries.
       stalls = test.worst > 0.5 * previous ? stalls + 1 : 0;
       previous = test.worst;
-      if (stalls >= 2) throw_not_carried(assembly, j, scaling, *solver, r, test, it);
+      if (stalls >= 2) throw_not_carried(assembly, j, scaling, options.regularization, r, test, it);
       if (it == options.max_iterations) {
         std::ostringstream s;
         s.precision(6);
@@ -313,7 +390,7 @@ StaticEquilibrium solve_static_equilibrium(Assembly& assembly, const Eigen::Vect
     j = jacobian(assembly);  // at z: residual() set the point
     scaling = equilibrate(j, options.equilibration_passes);
     const SparseMatrix js = scaling.rows.asDiagonal() * j * scaling.cols.asDiagonal();
-    solver = std::make_unique<RegularizedSolver>(js, options.regularization);
+    solver = std::make_unique<RegularizedSolver>(js, options.regularization, true);
     const Eigen::VectorXd ds =
         solver->solve(-scaling.rows.cwiseProduct(r), options.max_refinements, result.refinements);
     z += scaling.cols.cwiseProduct(ds);

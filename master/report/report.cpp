@@ -112,8 +112,10 @@ std::string folder_label(const fs::path& p) {
 
 // A modes.json of `mowersim modes` as the page draws it: nodes, components (node lists),
 // probes, and per mode the translations of every node.
-json read_modes_json(const fs::path& file, json& notes) {
-  const json j = read_json(file);
+json read_modes_json(const fs::path& file, json& notes, const json* preloaded = nullptr) {
+  json owned;
+  if (!preloaded) owned = read_json(file);
+  const json& j = preloaded ? *preloaded : owned;
   if (j.value("format", "") != "mowersim-modes") {
     throw std::runtime_error(file.string() + ": format is '" + j.value("format", "") +
                              "', expected 'mowersim-modes'");
@@ -529,7 +531,8 @@ json read_frf_uff(const fs::path& file) {
 }
 
 // The input a path holds, added to `data`.
-void add_input(const fs::path& given, json& data, const ReportOptions& options) {
+void add_input(const fs::path& given, json& data, const ReportOptions& options,
+               const json* preloaded_modes) {
   std::error_code ec;
   if (!fs::exists(given, ec))
     throw std::runtime_error("report input " + given.string() + ": no such file or folder");
@@ -560,7 +563,8 @@ void add_input(const fs::path& given, json& data, const ReportOptions& options) 
   if (fs::is_directory(input, ec)) {
     bool found = false;
     if (fs::exists(input / "modes.json")) {
-      add_modes(read_modes_json(input / "modes.json", data["notes"]), input / "summary.txt");
+      add_modes(read_modes_json(input / "modes.json", data["notes"], preloaded_modes),
+                input / "summary.txt");
       found = true;
     } else if (fs::exists(input / "modes.csv")) {
       add_modes(read_modes_csv(input / "modes.csv"), input / "summary.txt");
@@ -592,7 +596,8 @@ void add_input(const fs::path& given, json& data, const ReportOptions& options) 
   }
   const std::string ext = input.extension().string();
   if (input.filename() == "modes.json") {
-    add_modes(read_modes_json(input, data["notes"]), input.parent_path() / "summary.txt");
+    add_modes(read_modes_json(input, data["notes"], preloaded_modes),
+              input.parent_path() / "summary.txt");
   } else if (input.filename() == "modes.csv") {
     add_modes(read_modes_csv(input), input.parent_path() / "summary.txt");
   } else if (input.filename() == "mac.csv") {
@@ -680,9 +685,9 @@ json collect_report_data(const std::vector<fs::path>& inputs, const ReportOption
                {"modes", json::array()},      {"frf", json::array()},
                {"mac", json::array()},        {"diagnoses", json::array()},
                {"transients", json::array()}};
-  for (const auto& in : inputs) {
-    data["inputs"].push_back(in.string());
-    add_input(in, data, options);
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    data["inputs"].push_back(inputs[k].string());
+    add_input(inputs[k], data, options, k == 0 ? options.first_modes_json : nullptr);
   }
   distinguish_sources(data["modes"], "source");
   distinguish_sources(data["frf"], "source");

@@ -17,6 +17,9 @@ struct ReportOptions {
   // when that file can still be read.
   std::filesystem::path reference;
   std::string title;  // empty: from the systems and sources shown
+  // The content of the first input's modes.json, when the caller has it in memory (the modes
+  // command, which has just written it): used instead of reading and parsing the file again.
+  const nlohmann::json* first_modes_json = nullptr;
 };
 
 // What the page draws, as the JSON written next to it (docs/report.md gives the schema). Each
