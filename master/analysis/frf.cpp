@@ -1,6 +1,6 @@
 #include "master/analysis/frf.hpp"
 
-#include "master/analysis/hessenberg_solve.hpp"
+#include "master/analysis/frf_detail.hpp"
 #include "master/analysis/krylov_frf.hpp"
 
 #include <Eigen/Dense>
@@ -52,6 +52,30 @@ void scale(Eigen::MatrixXcd& h, FrfQuantity quantity, double w) {
 }  // namespace
 
 namespace detail {
+
+FrfSet checked_frf_set(const coupling::Descriptor& d, const std::vector<double>& frequency_hz,
+                       FrfQuantity quantity, const std::string& who) {
+  const Eigen::Index n = d.a.rows();
+  if (d.a.cols() != n || d.e.rows() != n || d.e.cols() != n || d.b.rows() != n || d.c.cols() != n) {
+    std::ostringstream s;
+    s << who << ": descriptor sizes do not fit: A " << d.a.rows() << "x" << d.a.cols() << ", E "
+      << d.e.rows() << "x" << d.e.cols() << ", B " << d.b.rows() << "x" << d.b.cols() << ", C "
+      << d.c.rows() << "x" << d.c.cols();
+    throw std::invalid_argument(s.str());
+  }
+  for (double f : frequency_hz) {
+    if (!std::isfinite(f) || f < 0.0) {
+      throw std::invalid_argument(who + ": frequency " + std::to_string(f) +
+                                  " Hz is negative or not finite");
+    }
+  }
+  FrfSet out;
+  out.quantity = quantity;
+  out.frequency_hz = frequency_hz;
+  out.input_names = d.input_names;
+  out.output_names = d.output_names;
+  return out;
+}
 
 // Gaussian elimination with partial pivoting between the two rows that can hold column k's
 // entries (row k and k+1), which keeps the Hessenberg form.
@@ -141,25 +165,7 @@ FrfSet hessenberg_frf(const coupling::Descriptor& d, FrfSet out) {
 
 FrfSet analytic_frf(const coupling::Descriptor& d, const std::vector<double>& frequency_hz,
                     FrfQuantity quantity, FrfSolver solver) {
-  const Eigen::Index n = d.a.rows();
-  if (d.a.cols() != n || d.e.rows() != n || d.e.cols() != n || d.b.rows() != n || d.c.cols() != n) {
-    std::ostringstream s;
-    s << "analytic FRF: descriptor sizes do not fit: A " << d.a.rows() << "x" << d.a.cols()
-      << ", E " << d.e.rows() << "x" << d.e.cols() << ", B " << d.b.rows() << "x" << d.b.cols()
-      << ", C " << d.c.rows() << "x" << d.c.cols();
-    throw std::invalid_argument(s.str());
-  }
-  for (double f : frequency_hz) {
-    if (!std::isfinite(f) || f < 0.0) {
-      throw std::invalid_argument("analytic FRF: frequency " + std::to_string(f) +
-                                  " Hz is negative or not finite");
-    }
-  }
-  FrfSet out;
-  out.quantity = quantity;
-  out.frequency_hz = frequency_hz;
-  out.input_names = d.input_names;
-  out.output_names = d.output_names;
+  FrfSet out = detail::checked_frf_set(d, frequency_hz, quantity, "analytic FRF");
   if (solver == FrfSolver::hessenberg) return hessenberg_frf(d, std::move(out));
   if (solver == FrfSolver::krylov) return krylov_frf(d, frequency_hz, quantity);
   // E and A on the union pattern of both (explicit zeros kept), so that the values of

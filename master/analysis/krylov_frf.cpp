@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "master/analysis/hessenberg_solve.hpp"
+#include "master/analysis/frf_detail.hpp"
 #include "master/coupling/equilibration.hpp"
 
 namespace mowersim::analysis {
@@ -235,24 +235,7 @@ class ReducedModel {
 FrfSet krylov_frf(const coupling::Descriptor& d, const std::vector<double>& frequency_hz,
                   FrfQuantity quantity, const KrylovOptions& options, KrylovReport* report) {
   const Eigen::Index n = d.a.rows();
-  if (d.a.cols() != n || d.e.rows() != n || d.e.cols() != n || d.b.rows() != n || d.c.cols() != n) {
-    std::ostringstream s;
-    s << "analytic FRF (krylov): descriptor sizes do not fit: A " << d.a.rows() << "x" << d.a.cols()
-      << ", E " << d.e.rows() << "x" << d.e.cols() << ", B " << d.b.rows() << "x" << d.b.cols()
-      << ", C " << d.c.rows() << "x" << d.c.cols();
-    throw std::invalid_argument(s.str());
-  }
-  for (double f : frequency_hz) {
-    if (!std::isfinite(f) || f < 0.0) {
-      throw std::invalid_argument("analytic FRF (krylov): frequency " + std::to_string(f) +
-                                  " Hz is negative or not finite");
-    }
-  }
-  FrfSet out;
-  out.quantity = quantity;
-  out.frequency_hz = frequency_hz;
-  out.input_names = d.input_names;
-  out.output_names = d.output_names;
+  FrfSet out = detail::checked_frf_set(d, frequency_hz, quantity, "analytic FRF (krylov)");
   KrylovReport rep;
   const std::size_t lines = frequency_hz.size();
   if (lines == 0 || n == 0) {

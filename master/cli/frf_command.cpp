@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <numbers>
 #include <sstream>
@@ -235,6 +236,34 @@ FrfResult sweep_frf(const FrfOptions& o, coupling::Assembly& a, const ShakerAt& 
   return r;
 }
 
+// The exact solve (sparse LU) at the `check` lines, and the largest |H - H_exact| / |H_exact|
+// there over the outputs; `approximate(i, k)` is the approximation's receptance at check line i,
+// output `outputs[k]`.
+double largest_difference_from_exact(const coupling::Descriptor& d, const std::vector<double>& check,
+                                     const std::vector<int>& outputs,
+                                     const std::function<Complex(std::size_t, std::size_t)>& approximate) {
+  const analysis::FrfSet exact = analysis::analytic_frf(
+      d, check, analysis::FrfQuantity::receptance, analysis::FrfSolver::sparse_lu);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < check.size(); ++i) {
+    for (std::size_t k = 0; k < outputs.size(); ++k) {
+      const Complex e = exact.h[i](outputs[k], 0);
+      if (std::abs(e) > 0.0) worst = std::max(worst, std::abs(approximate(i, k) - e) / std::abs(e));
+    }
+  }
+  return worst;
+}
+
+// The warning of an approximate solver whose check lines are off by more than `limit`.
+void warn_if_far_from_exact(const char* solver, double worst, double limit) {
+  if (worst > limit) {
+    std::fprintf(stderr,
+                 "mowersim: warning: the %s FRF differs from the exact solve by up to %.2g "
+                 "(|dH|/|H|) at the check lines; --solver sparse_lu gives the exact one\n",
+                 solver, worst);
+  }
+}
+
 // The analytic FRF by modal superposition (docs/frf.md, "Modal superposition"): the descriptor's
 // modes up to max(8 fmax, 400 Hz), both sides, plus the exact residual of the rest at a real
 // shift (diagnosis::modal_model), at every line; then the exact solve (sparse LU) at five lines
@@ -261,17 +290,10 @@ std::vector<std::vector<Complex>> modal_frf(const coupling::Descriptor& d,
     const double f = lines[static_cast<std::size_t>(std::lround(k * (lines.size() - 1) / 4.0))];
     if (check.empty() || f != check.back()) check.push_back(f);
   }
-  const analysis::FrfSet exact =
-      analysis::analytic_frf(d, check, analysis::FrfQuantity::receptance, analysis::FrfSolver::sparse_lu);
   const Eigen::MatrixXcd hc = diagnosis::model_receptance(model, {}, {}, {}, 0, outputs, 0, check);
-  double worst = 0.0;
-  for (std::size_t i = 0; i < check.size(); ++i) {
-    for (std::size_t k = 0; k < outputs.size(); ++k) {
-      const Complex e = exact.h[i](outputs[k], 0);
-      if (std::abs(e) > 0.0)
-        worst = std::max(worst, std::abs(hc(static_cast<int>(k), static_cast<int>(i)) - e) / std::abs(e));
-    }
-  }
+  const double worst = largest_difference_from_exact(d, check, outputs, [&](std::size_t i, std::size_t k) {
+    return hc(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i));
+  });
   const auto t3 = std::chrono::steady_clock::now();
   auto ms = [](auto a, auto b) { return 1e3 * std::chrono::duration<double>(b - a).count(); };
   char buf[400];
@@ -281,12 +303,7 @@ std::vector<std::vector<Complex>> modal_frf(const coupling::Descriptor& d,
                 static_cast<int>(model.s.size()), fcut, model.shift, ms(t0, t1), ms(t1, t2),
                 check.size(), worst, ms(t2, t3));
   words = buf;
-  if (worst > 1e-2) {
-    std::fprintf(stderr,
-                 "mowersim: warning: the modal FRF differs from the exact solve by up to %.2g "
-                 "(|dH|/|H|) at the check lines; --solver hessenberg gives the exact one\n",
-                 worst);
-  }
+  warn_if_far_from_exact("modal", worst, 1e-2);
   return curves;
 }
 
@@ -315,15 +332,9 @@ std::vector<std::vector<Complex>> krylov_frf(const coupling::Descriptor& d,
   at.erase(std::unique(at.begin(), at.end()), at.end());
   std::vector<double> check;
   for (std::size_t i : at) check.push_back(lines[i]);
-  const analysis::FrfSet exact =
-      analysis::analytic_frf(d, check, analysis::FrfQuantity::receptance, analysis::FrfSolver::sparse_lu);
-  double worst = 0.0;
-  for (std::size_t i = 0; i < at.size(); ++i) {
-    for (int p : outputs) {
-      const Complex e = exact.h[i](p, 0);
-      if (std::abs(e) > 0.0) worst = std::max(worst, std::abs(frf.h[at[i]](p, 0) - e) / std::abs(e));
-    }
-  }
+  const double worst = largest_difference_from_exact(d, check, outputs, [&](std::size_t i, std::size_t k) {
+    return frf.h[at[i]](outputs[k], 0);
+  });
   const auto t2 = std::chrono::steady_clock::now();
   auto ms = [](auto a, auto b) { return 1e3 * std::chrono::duration<double>(b - a).count(); };
   char buf[400];
@@ -333,12 +344,7 @@ std::vector<std::vector<Complex>> krylov_frf(const coupling::Descriptor& d,
                 report.dimension, report.shift, report.solves, report.last_change, ms(t0, t1),
                 check.size(), worst, ms(t1, t2));
   words = buf;
-  if (worst > 1e-3) {
-    std::fprintf(stderr,
-                 "mowersim: warning: the Krylov FRF differs from the exact solve by up to %.2g "
-                 "(|dH|/|H|) at the check lines; --solver sparse_lu gives the exact one\n",
-                 worst);
-  }
+  warn_if_far_from_exact("Krylov", worst, 1e-3);
   return curves;
 }
 
