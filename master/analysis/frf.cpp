@@ -53,6 +53,22 @@ void scale(Eigen::MatrixXcd& h, FrfQuantity quantity, double w) {
 
 namespace detail {
 
+ConstraintProjector::ConstraintProjector(const coupling::Descriptor& d, const std::string& who) {
+  const int n = d.num_states, m = d.num_multipliers;
+  ax_ = d.a.topLeftCorner(n, n);
+  w_ = d.a.topRightCorner(n, m);
+  dp_ = d.a.bottomLeftCorner(m, n);
+  dv_ = dp_ * ax_;
+  if (m == 0) return;
+  const coupling::SparseMatrix dpw = dp_ * w_;
+  if (dpw.nonZeros() > 0 && Eigen::MatrixXd(dpw).cwiseAbs().maxCoeff() > 1e-9 * d.a.norm()) {
+    throw std::runtime_error(who + ": the multipliers act on the position constraints directly "
+                             "(Dp W != 0); use the sparse_lu solver");
+  }
+  lu_.compute(Eigen::MatrixXd(coupling::SparseMatrix(dv_ * w_)));
+  if (!lu_.isInvertible()) throw std::runtime_error(who + ": the constraint forces are singular (Dv W)");
+}
+
 FrfSet checked_frf_set(const coupling::Descriptor& d, const std::vector<double>& frequency_hz,
                        FrfQuantity quantity, const std::string& who) {
   const Eigen::Index n = d.a.rows();
@@ -109,37 +125,23 @@ namespace {
 
 FrfSet hessenberg_frf(const coupling::Descriptor& d, FrfSet out) {
   const int n = d.num_states, m = d.num_multipliers;
-  const Eigen::MatrixXd az = Eigen::MatrixXd(d.a);
-  const Eigen::MatrixXd ax = az.topLeftCorner(n, n), w = az.topRightCorner(n, m);
-  const Eigen::MatrixXd dp = az.bottomLeftCorner(m, n);
+  const detail::ConstraintProjector projector(d, "analytic FRF (hessenberg)");
+  const Eigen::MatrixXd ax = Eigen::MatrixXd(projector.ax());
   const Eigen::MatrixXd bx = Eigen::MatrixXd(d.b).topRows(n);
   const Eigen::MatrixXd cx = Eigen::MatrixXd(d.c).leftCols(n);
   Eigen::MatrixXd basis = Eigen::MatrixXd::Identity(n, n);
-  Eigen::MatrixXd a_red = ax, b_red = bx;  // P A_x and P B_x before the projection on N
+  // P A_x and P B_x (Dv x' = 0 with x' = A_x x + W lambda + B_x u gives lambda), then their
+  // projection on the null space N of [Dp; Dv].
+  const Eigen::MatrixXd a_red = projector.constrain(ax), b_red = projector.constrain(bx);
   if (m > 0) {
-    if ((dp * w).cwiseAbs().maxCoeff() > 1e-9 * az.norm()) {
-      throw std::runtime_error(
-          "analytic FRF (hessenberg): the multipliers act on the position "
-          "constraints directly (Dp W != 0); use the sparse_lu solver");
-    }
-    const Eigen::MatrixXd dv = dp * ax;  // velocity constraints d/dt (Dp x)
     Eigen::MatrixXd dd(2 * m, n);
-    dd << dp, dv;
+    dd << Eigen::MatrixXd(projector.dp()), Eigen::MatrixXd(projector.dv());
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(dd, Eigen::ComputeFullV);
     const auto& sv = svd.singularValues();
     int rank = 0;
     for (int i = 0; i < sv.size(); ++i)
       if (sv[i] > 1e-10 * sv[0]) ++rank;
     basis = svd.matrixV().rightCols(n - rank);
-    Eigen::FullPivLU<Eigen::MatrixXd> lu(dv * w);
-    if (!lu.isInvertible()) {
-      throw std::runtime_error(
-          "analytic FRF (hessenberg): the constraint forces are singular "
-          "(Dv W)");
-    }
-    // Dv x' = 0 with x' = A_x x + W lambda + B_x u: lambda = -(Dv W)^-1 Dv (A_x x + B_x u).
-    a_red = ax - w * lu.solve(dv * ax);
-    b_red = bx - w * lu.solve(dv * bx);
   }
   const Eigen::MatrixXd ar = basis.transpose() * a_red * basis;
   Eigen::HessenbergDecomposition<Eigen::MatrixXd> hd(ar);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 #include <complex>
 #include <string>
 #include <vector>
@@ -22,6 +23,30 @@ using RowMajorComplex =
 // or a negative or non-finite frequency.
 FrfSet checked_frf_set(const coupling::Descriptor& d, const std::vector<double>& frequency_hz,
                        FrfQuantity quantity, const std::string& who);
+
+// The constrained ODE of a mechanical descriptor: with Dv = Dp A_x (the velocity constraints) and
+// Dv x' = 0 holding the multipliers, x' = P (A_x x + B_x u), P = I - W (Dv W)^-1 Dv. Throws
+// std::runtime_error, its message starting with `who`, if the multipliers act on the position
+// constraints directly (Dp W != 0) or Dv W is singular.
+class ConstraintProjector {
+ public:
+  ConstraintProjector(const coupling::Descriptor& d, const std::string& who);
+  const coupling::SparseMatrix& ax() const { return ax_; }  // A_x, n x n
+  const coupling::SparseMatrix& dp() const { return dp_; }  // Dp, m x n
+  const coupling::SparseMatrix& dv() const { return dv_; }  // Dv, m x n
+  // P y, column by column, for state-space vectors y (n rows).
+  template <typename Derived>
+  Eigen::Matrix<double, Eigen::Dynamic, Derived::ColsAtCompileTime> constrain(
+      const Eigen::MatrixBase<Derived>& y) const {
+    Eigen::Matrix<double, Eigen::Dynamic, Derived::ColsAtCompileTime> p = y;
+    if (dv_.rows() > 0) p -= w_ * lu_.solve(Eigen::MatrixXd(dv_ * p));
+    return p;
+  }
+
+ private:
+  coupling::SparseMatrix ax_, w_, dp_, dv_;
+  Eigen::FullPivLU<Eigen::MatrixXd> lu_;
+};
 
 void hessenberg_solve(const RowMajorComplex& minus_h, double tiny, std::complex<double> s, double f,
                       RowMajorComplex& m, RowMajorComplex& r);

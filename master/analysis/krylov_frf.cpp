@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -57,49 +58,23 @@ class ScaledPencil {
   Eigen::KLU<SparseMatrix> lu_;
 };
 
-// The constrained ODE of the descriptor (as the Hessenberg solver builds it, frf.cpp):
-//   x' = P A_x x + P B_x u,  P = I - W (Dv W)^-1 Dv,  Dv = Dp A_x,
-// in the equilibrated state coordinates x = Dc_x x^: apply(x^) = Dc_x^-1 P A_x Dc_x x^. Every
-// Krylov vector's state part satisfies Dp x = 0 and Dv x = 0 (the constraint rows of the pencil
-// and their derivative), so the Galerkin projection on the state parts is the projection of
-// this ODE, whose transfer function is the descriptor's.
+// The constrained ODE of the descriptor (detail::ConstraintProjector, as the Hessenberg solver
+// builds it) in the equilibrated state coordinates x = Dc_x x^: apply(x^) = Dc_x^-1 P A_x Dc_x x^.
+// Every Krylov vector's state part satisfies Dp x = 0 and Dv x = 0 (the constraint rows of the
+// pencil and their derivative), so the Galerkin projection on the state parts is the projection
+// of this ODE, whose transfer function is the descriptor's.
 class ConstrainedOperator {
  public:
-  ConstrainedOperator(const coupling::Descriptor& d, const Eigen::VectorXd& dc_x)
-      : n_(d.num_states), m_(d.num_multipliers), dc_(dc_x) {
-    ax_ = d.a.topLeftCorner(n_, n_);
-    if (m_ > 0) {
-      w_ = d.a.topRightCorner(n_, m_);
-      const SparseMatrix dp = d.a.bottomLeftCorner(m_, n_);
-      const SparseMatrix dpw = dp * w_;
-      if (dpw.nonZeros() > 0 && Eigen::MatrixXd(dpw).cwiseAbs().maxCoeff() > 1e-9 * d.a.norm()) {
-        throw std::runtime_error(
-            "analytic FRF (krylov): the multipliers act on the position constraints directly "
-            "(Dp W != 0); use the sparse_lu solver");
-      }
-      dv_ = dp * ax_;
-      lu_.compute(Eigen::MatrixXd(SparseMatrix(dv_ * w_)));
-      if (!lu_.isInvertible()) {
-        throw std::runtime_error(
-            "analytic FRF (krylov): the constraint forces are singular (Dv W)");
-      }
-    }
-  }
-  Eigen::Index size() const { return n_; }
-  // P y for a state-space vector y.
-  Eigen::VectorXd constrain(Eigen::VectorXd y) const {
-    if (m_ > 0) y -= w_ * lu_.solve(Eigen::VectorXd(dv_ * y));
-    return y;
-  }
+  ConstrainedOperator(const detail::ConstraintProjector& projector, const Eigen::VectorXd& dc_x)
+      : projector_(projector), dc_(dc_x) {}
+  Eigen::Index size() const { return dc_.size(); }
   Eigen::VectorXd apply(const Eigen::VectorXd& x) const {
-    return constrain(ax_ * dc_.cwiseProduct(x)).cwiseQuotient(dc_);
+    return projector_.constrain(projector_.ax() * dc_.cwiseProduct(x)).cwiseQuotient(dc_);
   }
 
  private:
-  int n_, m_;
+  const detail::ConstraintProjector& projector_;
   Eigen::VectorXd dc_;
-  SparseMatrix ax_, w_, dv_;
-  Eigen::FullPivLU<Eigen::MatrixXd> lu_;
 };
 
 // A real orthonormal basis V of the (equilibrated) state space, with the operator's image
@@ -174,13 +149,13 @@ class ReducedModel {
   }
   bool modal() const { return modal_; }
 
-  // (outputs * inputs) x lines at s = j omega: row o + outputs i is H(o, i) over the lines.
-  // The smallest |j omega - p_k| relative to max(1, |p_k|) goes to `closest`, its line to
-  // `closest_line`; a pole of magnitude at most `zero` counts as 0 (a rigid-body mode).
-  Eigen::MatrixXcd on_lines(const Eigen::VectorXd& omega, double zero, double& closest,
-                            Eigen::Index& closest_line) const {
-    const Eigen::Index r = poles_.size(), count = omega.size(), no = f_.rows(), ni = g_.cols();
+  // The line nearest a pole: the smallest |j omega - p_k| relative to max(1, |p_k|) goes to
+  // `closest`, a pole of magnitude at most `zero` counting as 0 (a rigid-body mode).
+  Eigen::Index line_nearest_a_pole(const Eigen::VectorXd& omega, double zero,
+                                   double& closest) const {
+    const Eigen::Index r = poles_.size(), count = omega.size();
     closest = std::numeric_limits<double>::infinity();
+    Eigen::Index closest_line = 0;
     for (Eigen::Index l = 0; l < count; ++l) {
       for (Eigen::Index k = 0; k < r; ++k) {
         const double p = std::abs(poles_[k]);
@@ -193,6 +168,12 @@ class ReducedModel {
         }
       }
     }
+    return closest_line;
+  }
+
+  // (outputs * inputs) x lines at s = j omega: row o + outputs i is H(o, i) over the lines.
+  Eigen::MatrixXcd on_lines(const Eigen::VectorXd& omega) const {
+    const Eigen::Index r = poles_.size(), count = omega.size(), no = f_.rows(), ni = g_.cols();
     Eigen::MatrixXcd out(no * ni, count);
     if (modal_) {
       Eigen::MatrixXcd d(r, count);
@@ -260,11 +241,10 @@ FrfSet krylov_frf(const coupling::Descriptor& d, const std::vector<double>& freq
   const Eigen::MatrixXd b = pencil.scaling().dr.asDiagonal() * Eigen::MatrixXd(d.b);
   const Eigen::Index inputs = b.cols(), outputs = d.c.rows();
   // The reduced ODE's input and output maps in the equilibrated state coordinates.
-  const ConstrainedOperator op(d, dc_x);
-  const Eigen::MatrixXd bx_dense = Eigen::MatrixXd(d.b).topRows(ns);
-  Eigen::MatrixXd b_state(ns, inputs);
-  for (Eigen::Index i = 0; i < inputs; ++i)
-    b_state.col(i) = op.constrain(bx_dense.col(i)).cwiseQuotient(dc_x);
+  const detail::ConstraintProjector projector(d, "analytic FRF (krylov)");
+  const ConstrainedOperator op(projector, dc_x);
+  const Eigen::MatrixXd b_state =
+      dc_x.cwiseInverse().asDiagonal() * projector.constrain(Eigen::MatrixXd(d.b).topRows(ns));
   const Eigen::MatrixXd c_state = Eigen::MatrixXd(d.c).leftCols(ns) * dc_x.asDiagonal();
   Basis basis(op, std::min<Eigen::Index>(ns, options.max_dimension));
 
@@ -293,15 +273,14 @@ FrfSet krylov_frf(const coupling::Descriptor& d, const std::vector<double>& freq
   for (std::size_t i = 0; i < lines; ++i)
     omega[static_cast<Eigen::Index>(i)] = two_pi * frequency_hz[i];
   Eigen::MatrixXcd h, previous;
-  double closest = 0.0;
-  Eigen::Index closest_line = 0;
+  std::optional<ReducedModel> model;
   while (true) {
     grow(rep.checks == 0 ? options.first_moments : options.moments_per_step);
     basis.project();
-    const ReducedModel model(basis.ar(), basis.v().transpose() * b_state, c_state * basis.v());
-    rep.modal = model.modal();
+    model.emplace(basis.ar(), basis.v().transpose() * b_state, c_state * basis.v());
+    rep.modal = model->modal();
     ++rep.checks;
-    h = model.on_lines(omega, 1e-9 * std::abs(sigma), closest, closest_line);
+    h = model->on_lines(omega);
     // The largest change of a line since the last model, relative to max(|H|, floor peak).
     if (previous.size() > 0) {
       const Eigen::MatrixXd magnitude = h.cwiseAbs();
@@ -334,7 +313,9 @@ FrfSet krylov_frf(const coupling::Descriptor& d, const std::vector<double>& freq
       << "); use --solver hessenberg";
     throw std::runtime_error(s.str());
   }
-  if (closest <= 1e-14) singular_at(frequency_hz[static_cast<std::size_t>(closest_line)]);
+  double closest = 0.0;
+  const Eigen::Index line = model->line_nearest_a_pole(omega, 1e-9 * std::abs(sigma), closest);
+  if (closest <= 1e-14) singular_at(frequency_hz[static_cast<std::size_t>(line)]);
   out.h.resize(lines);
   for (std::size_t i = 0; i < lines; ++i) {
     const Eigen::Index l = static_cast<Eigen::Index>(i);

@@ -25,8 +25,8 @@ using Complex = std::complex<double>;
 // (SuiteSparse; Eigen's SparseLU took twice as long per solve) of the equilibrated matrix, with
 // one step of iterative refinement per solve: without it the MTR 122's frequencies move by 1.6e-5
 // and damping ratios by 3e-4 against the dense solver; with one, 3e-8 and 7e-7 (two: 1e-8 and
-// 1.4e-6, the dense solver's own rounding; docs/modes.md). `perform_op_coarse` skips the
-// refinement, for the deflated search, which only has to tell whether an eigenvalue is missing.
+// 1.4e-6, the dense solver's own rounding; docs/modes.md). The deflated search, which
+// only has to tell whether an eigenvalue is missing, skips the refinement.
 class ShiftInvertOperator {
  public:
   using Scalar = double;
@@ -45,23 +45,19 @@ class ShiftInvertOperator {
   }
   Eigen::Index rows() const { return e_.rows(); }
   Eigen::Index cols() const { return e_.cols(); }
-  // (A - sigma E)^-1 b
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) const {
+  // (A - sigma E)^-1 b, with the refinement step unless `refine` is false.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b, bool refine = true) const {
     const Eigen::VectorXd& dr = scaled_.dr;
     const Eigen::VectorXd& dc = scaled_.dc;
     Eigen::VectorXd y = dc.cwiseProduct(lu_.solve(dr.cwiseProduct(b)));
+    if (!refine) return y;
     const Eigen::VectorXd r = b - k_ * y;
     return y + dc.cwiseProduct(lu_.solve(dr.cwiseProduct(r)));
   }
-  void perform_op(const double* x_in, double* y_out) const {
+  void perform_op(const double* x_in, double* y_out, bool refine = true) const {
     Eigen::Map<const Eigen::VectorXd> x(x_in, e_.cols());
     Eigen::Map<Eigen::VectorXd> y(y_out, e_.rows());
-    y = solve(e_ * x);
-  }
-  void perform_op_coarse(const double* x_in, double* y_out) const {
-    Eigen::Map<const Eigen::VectorXd> x(x_in, e_.cols());
-    Eigen::Map<Eigen::VectorXd> y(y_out, e_.rows());
-    y = scaled_.dc.cwiseProduct(lu_.solve(scaled_.dr.cwiseProduct(e_ * x)));
+    y = solve(e_ * x, refine);
   }
   const Scaled& scaling() const { return scaled_; }
 
@@ -86,7 +82,7 @@ class DeflatedOperator {
     Eigen::Map<Eigen::VectorXd> y(y_out, op_.rows());
     Eigen::VectorXd px = x - q_ * (q_.transpose() * x);
     Eigen::VectorXd t(op_.rows());
-    op_.perform_op_coarse(px.data(), t.data());
+    op_.perform_op(px.data(), t.data(), false);
     y = t - q_ * (q_.transpose() * t);
   }
 

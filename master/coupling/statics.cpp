@@ -1,5 +1,7 @@
 #include "master/coupling/statics.hpp"
 
+#include "master/coupling/equilibration.hpp"
+
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
@@ -46,35 +48,10 @@ SparseMatrix jacobian(Assembly& a) {
   return j;
 }
 
-// Row and column scalings Dr, Dc such that Dr J Dc has largest entries ~1 in every non-empty
-// row and column: Ruiz's iteration (D. Ruiz, "A scaling algorithm to equilibrate both rows and
-// columns norms in matrices", RAL-TR-2001-034), each pass dividing rows and columns by the
-// square roots of their largest entries.
-struct Scaling {
-  Eigen::VectorXd rows, cols;
-};
-
-Scaling equilibrate(const SparseMatrix& j, int passes) {
-  const Eigen::Index n = j.rows();
-  Scaling s{Eigen::VectorXd::Ones(n), Eigen::VectorXd::Ones(n)};
-  Eigen::VectorXd rmax(n), cmax(n);
-  for (int pass = 0; pass < passes; ++pass) {
-    rmax.setZero();
-    cmax.setZero();
-    for (int c = 0; c < j.outerSize(); ++c) {
-      for (SparseMatrix::InnerIterator it(j, c); it; ++it) {
-        const double v = std::abs(s.rows[it.row()] * it.value() * s.cols[c]);
-        rmax[it.row()] = std::max(rmax[it.row()], v);
-        cmax[c] = std::max(cmax[c], v);
-      }
-    }
-    for (Eigen::Index i = 0; i < n; ++i) {
-      if (rmax[i] > 0.0) s.rows[i] /= std::sqrt(rmax[i]);
-      if (cmax[i] > 0.0) s.cols[i] /= std::sqrt(cmax[i]);
-    }
-  }
-  return s;
-}
+// Row and column scalings Dr, Dc such that Js = Dr J Dc has largest entries ~1 in every
+// non-empty row and column: Ruiz's iteration (D. Ruiz, "A scaling algorithm to equilibrate both
+// rows and columns norms in matrices", RAL-TR-2001-034; coupling/equilibration.hpp).
+using Scaling = Scaled;
 
 // Minimum-norm solutions of Js d = b (Js square, possibly singular) by iterated Tikhonov
 // regularization: (Js^T Js + delta^2 I) d_k+1 = Js^T b + delta^2 d_k from d_0 = 0, each solve
@@ -232,11 +209,11 @@ struct RowTest {
 RowTest test_rows(const SparseMatrix& j, const Scaling& s, const Eigen::VectorXd& z,
                   const Eigen::VectorXd& r, double floor_fraction) {
   const SparseMatrix ja = j.cwiseAbs();
-  const Eigen::VectorXd terms = s.rows.cwiseProduct(ja * z.cwiseAbs() + (r - j * z).cwiseAbs());
+  const Eigen::VectorXd terms = s.dr.cwiseProduct(ja * z.cwiseAbs() + (r - j * z).cwiseAbs());
   const double floor = floor_fraction * terms.maxCoeff();
   RowTest t;
   for (Eigen::Index i = 0; i < r.size(); ++i) {
-    const double scaled = std::abs(s.rows[i] * r[i]);
+    const double scaled = std::abs(s.dr[i] * r[i]);
     if (scaled == 0.0) continue;
     const double denominator = terms[i] + floor;
     const double ratio =
@@ -289,18 +266,17 @@ int position_of(const SparseMatrix& j, int velocity, int n) {
   }
   // Seed: the unbalanced acceleration rows, moved to the columns of their position states.
   Eigen::VectorXd seed = Eigen::VectorXd::Zero(j.cols());
-  const Eigen::VectorXd scaled = s.rows.cwiseProduct(r);
+  const Eigen::VectorXd scaled = s.dr.cwiseProduct(r);
   for (int i = 0; i < n; ++i) {
     if (scaled[i] == 0.0) continue;
     const int q = position_of(j, i, n);
     seed[q >= 0 ? q : i] += scaled[i];
   }
   Eigen::VectorXd v = seed;
-  RegularizedSolver solver(SparseMatrix(s.rows.asDiagonal() * j * s.cols.asDiagonal()), delta,
-                           false);
+  RegularizedSolver solver(s.m, delta, false);
   for (int k = 0; k < 3; ++k) v = solver.inverse_iteration(v);
   // In physical units (m, rad), the largest position entries name the direction.
-  const Eigen::VectorXd motion = s.cols.head(n).cwiseProduct(v.head(n)).cwiseAbs();
+  const Eigen::VectorXd motion = s.dc.head(n).cwiseProduct(v.head(n)).cwiseAbs();
   std::vector<int> order(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
   std::sort(order.begin(), order.end(), [&](int p, int q) { return motion[p] > motion[q]; });
@@ -353,9 +329,9 @@ StaticEquilibrium solve_static_equilibrium(Assembly& assembly, const Eigen::Vect
         // 1.5e-16 (rounding), without a new Jacobian.
         double worst = test.worst;
         for (int k = 0; k < options.polish_steps && worst > 0.0; ++k) {
-          const Eigen::VectorXd ds = solver->solve(-scaling.rows.cwiseProduct(r),
+          const Eigen::VectorXd ds = solver->solve(-scaling.dr.cwiseProduct(r),
                                                    options.max_refinements, result.refinements);
-          const Eigen::VectorXd z_try = z + scaling.cols.cwiseProduct(ds);
+          const Eigen::VectorXd z_try = z + scaling.dc.cwiseProduct(ds);
           const Eigen::VectorXd r_try = residual(assembly, t, z_try);
           const double w = test_rows(j, scaling, z_try, r_try, options.floor_fraction).worst;
           if (!(w < 0.5 * worst)) break;
@@ -389,11 +365,10 @@ StaticEquilibrium solve_static_equilibrium(Assembly& assembly, const Eigen::Vect
     }
     j = jacobian(assembly);  // at z: residual() set the point
     scaling = equilibrate(j, options.equilibration_passes);
-    const SparseMatrix js = scaling.rows.asDiagonal() * j * scaling.cols.asDiagonal();
-    solver = std::make_unique<RegularizedSolver>(js, options.regularization, true);
+    solver = std::make_unique<RegularizedSolver>(scaling.m, options.regularization, true);
     const Eigen::VectorXd ds =
-        solver->solve(-scaling.rows.cwiseProduct(r), options.max_refinements, result.refinements);
-    z += scaling.cols.cwiseProduct(ds);
+        solver->solve(-scaling.dr.cwiseProduct(r), options.max_refinements, result.refinements);
+    z += scaling.dc.cwiseProduct(ds);
     r = residual(assembly, t, z);
   }
 }

@@ -124,24 +124,31 @@ void expect_same_modes(const std::string& kind, const std::string& location, std
   fs::remove_all(dir);
 }
 
+// The receptance curves `mowersim frf` writes for the vehicle, 2 .. 48 Hz, input P2, one per
+// probe, with the given solver and line spacing (in dir/solver).
+std::vector<std::vector<std::complex<double>>> vehicle_frf(const fs::path& dir,
+                                                           const std::string& solver,
+                                                           double resolution_hz) {
+  cli::FrfOptions o;
+  o.ssd = kVehicle;
+  o.fmin_hz = 2.0;
+  o.fmax_hz = 48.0;
+  o.resolution_hz = resolution_hz;
+  o.quantity = "receptance";
+  o.solver = solver;
+  o.out = dir / solver;
+  std::vector<std::vector<std::complex<double>>> h;
+  if (cli::run_frf(o) != 0) return h;
+  for (const auto& rec : io::read_uff58(o.out / "frf.uff")) h.push_back(rec.y);
+  return h;
+}
+
 // `mowersim frf --solver modal` (docs/frf.md, "Modal superposition") on the vehicle against the
 // exact per-line sparse LU of the same command: 41 lines over 2 .. 48 Hz at the six probes.
 TEST(ModalModel, FrfCommandModalSolverMatchesTheExactSolveOnTheVehicle) {
   const fs::path dir = scratch("frf_modal");
-  std::vector<std::vector<std::complex<double>>> h[2];
-  const char* solvers[] = {"modal", "sparse_lu"};
-  for (int s = 0; s < 2; ++s) {
-    cli::FrfOptions o;
-    o.ssd = kVehicle;
-    o.fmin_hz = 2.0;
-    o.fmax_hz = 48.0;
-    o.resolution_hz = 1.15;
-    o.quantity = "receptance";
-    o.solver = solvers[s];
-    o.out = dir / solvers[s];
-    ASSERT_EQ(cli::run_frf(o), 0);
-    for (const auto& rec : io::read_uff58(o.out / "frf.uff")) h[s].push_back(rec.y);
-  }
+  const std::vector<std::vector<std::complex<double>>> h[2] = {
+      vehicle_frf(dir, "modal", 1.15), vehicle_frf(dir, "sparse_lu", 1.15)};
   ASSERT_EQ(h[0].size(), 6u);
   ASSERT_EQ(h[1].size(), 6u);
   double worst = 0.0, worst_db = 0.0;
@@ -165,20 +172,8 @@ TEST(ModalModel, FrfCommandModalSolverMatchesTheExactSolveOnTheVehicle) {
 // Hessenberg solver is 3.9e-3 off).
 TEST(KrylovFrf, FrfCommandDefaultSolverMatchesTheExactSolveOnTheVehicle) {
   const fs::path dir = scratch("frf_krylov");
-  std::vector<std::vector<std::complex<double>>> h[2];
-  const char* solvers[] = {"krylov", "sparse_lu"};
-  for (int s = 0; s < 2; ++s) {
-    cli::FrfOptions o;
-    o.ssd = kVehicle;
-    o.fmin_hz = 2.0;
-    o.fmax_hz = 48.0;
-    o.resolution_hz = s == 0 ? 0.05 : 1.25;
-    o.quantity = "receptance";
-    o.solver = solvers[s];
-    o.out = dir / solvers[s];
-    ASSERT_EQ(cli::run_frf(o), 0);
-    for (const auto& rec : io::read_uff58(o.out / "frf.uff")) h[s].push_back(rec.y);
-  }
+  const std::vector<std::vector<std::complex<double>>> h[2] = {
+      vehicle_frf(dir, "krylov", 0.05), vehicle_frf(dir, "sparse_lu", 1.25)};
   EXPECT_EQ(cli::FrfOptions().solver, "krylov");
   ASSERT_EQ(h[0].size(), 6u);
   ASSERT_EQ(h[1].size(), 6u);

@@ -13,6 +13,7 @@
 #include "components/shaker/shaker.hpp"
 #include "components/tire/tire.hpp"
 #include "master/analysis/frf.hpp"
+#include "master/analysis/krylov_frf.hpp"
 #include "master/coupling/model_subsystem.hpp"
 #include "master/coupling/statics.hpp"
 
@@ -206,6 +207,18 @@ TEST(AnalyticFrf, UndampedPoleAndBadLinesAreRefusedByName) {
   along_x.direction = Eigen::Vector3d::UnitX();
   Assembly free_a(std::move(free_subs), {}, {along_x});
   const coupling::Descriptor free_d = linearized(free_a, -kM1 * 9.80665 / kK1);
+  // Away from 0 Hz the free direction's response is finite: its Jordan block (x' = v, v' = F/m)
+  // makes the reduced eigenvectors parallel, and the lines come from the Hessenberg form.
+  KrylovReport report;
+  const std::vector<double> away = {0.5, 1.0, 2.0};
+  const FrfSet free_k = krylov_frf(free_d, away, FrfQuantity::receptance, {}, &report);
+  const FrfSet free_e = analytic_frf(free_d, away, FrfQuantity::receptance, FrfSolver::sparse_lu);
+  EXPECT_FALSE(report.modal);
+  for (std::size_t i = 0; i < away.size(); ++i) {
+    EXPECT_NEAR(std::abs(free_k.h[i](0, 0) - free_e.h[i](0, 0)), 0.0,
+                kRelative * std::abs(free_e.h[i](0, 0)))
+        << away[i];
+  }
   try {
     analytic_frf(free_d, {0.0, 1.0}, FrfQuantity::receptance, FrfSolver::krylov);
     FAIL() << "no error";
