@@ -3,8 +3,9 @@
 # from the reference pose and at rest from the static equilibrium, strong coupling (IDA + KLU)
 # and co-simulation (1 ms) side by side, one mowersim process each (FMU loading and statics
 # included). Prints wall and CPU (user + system) seconds, peak RSS, the run's own summary and
-# the strong / co-simulation ratio of wall time. A run longer than LIMIT seconds (default 120)
-# is stopped and reported as such.
+# the strong / co-simulation ratio of wall time; at rest also 10 s, and the cost per simulated
+# second of the nine seconds more (the runs' own wall times: loading, statics and the start
+# left out). A run longer than LIMIT seconds (default 120) is stopped and reported as such.
 # Usage: bench/time_domain_bench.sh [BUILD]   (LIMIT=600 bench/time_domain_bench.sh for more)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,7 +17,7 @@ if [ ! -x "$build/bin/mowersim" ]; then
   echo "time_domain_bench: $build/bin/mowersim not built" >&2
   exit 1
 fi
-declare -A wall_of
+declare -A wall_of own_of
 run() {  # run KEY LABEL ARGS...: one simulate process; wall, CPU, peak RSS, summary
   local key=$1 label=$2
   shift 2
@@ -34,6 +35,7 @@ run() {  # run KEY LABEL ARGS...: one simulate process; wall, CPU, peak RSS, sum
   local wall user sys rss
   read -r wall user sys rss < "$out/time"
   wall_of[$key]=$wall
+  own_of[$key]=$(grep -E '^(strong|cosim):' "$out/log" | sed -E 's/.* ([0-9.]+) s wall \(.*/\1/')
   printf '%-44s %7.2f s wall %7.2f s CPU %7.1f MB  %s\n' "$label" "$wall" \
     "$(awk "BEGIN{print $user + $sys}")" "$(awk "BEGIN{print $rss / 1024}")" \
     "$(grep -E '^(strong|cosim):' "$out/log" | sed -E 's/.* m, //')"
@@ -46,6 +48,14 @@ ratio() {  # ratio LABEL KEY_STRONG KEY_COSIM
     printf '  %-42s strong / cosim wall: %.2f\n' "$1" "$(awk "BEGIN{print $s / $c}")"
   fi
 }
+per_second() {  # per_second LABEL KEY_1S KEY_10S: (own wall at 10 s - at 1 s) / 9
+  local a=${own_of[$2]:-} b=${own_of[$3]:-}
+  if [[ -z "$a" || -z "$b" ]]; then
+    printf '  %-42s per simulated second: n/a\n' "$1"
+  else
+    printf '  %-42s per simulated second: %.3f s\n' "$1" "$(awk "BEGIN{print ($b - $a) / 9}")"
+  fi
+}
 example=vehicles/example/beam_on_tires.ssd
 vehicle=vehicles/mtr122/mtr122.ssd
 run ex_rel_s "beam_on_tires released 0.2 s, strong" "$example" --stop-time 0.2 --coupling strong
@@ -54,9 +64,17 @@ ratio "beam_on_tires released" ex_rel_s ex_rel_c
 run ex_rest_s "beam_on_tires at rest 1 s, strong" "$example" --stop-time 1 --from-equilibrium --coupling strong
 run ex_rest_c "beam_on_tires at rest 1 s, cosim" "$example" --stop-time 1 --from-equilibrium --coupling cosim
 ratio "beam_on_tires at rest" ex_rest_s ex_rest_c
+run ex_rest10_s "beam_on_tires at rest 10 s, strong" "$example" --stop-time 10 --from-equilibrium --coupling strong
+run ex_rest10_c "beam_on_tires at rest 10 s, cosim" "$example" --stop-time 10 --from-equilibrium --coupling cosim
+per_second "beam_on_tires at rest, strong" ex_rest_s ex_rest10_s
+per_second "beam_on_tires at rest, cosim" ex_rest_c ex_rest10_c
 run v_rel_s "MTR 122 released 0.2 s, strong" "$vehicle" --stop-time 0.2 --coupling strong
 run v_rel_c "MTR 122 released 0.2 s, cosim" "$vehicle" --stop-time 0.2 --coupling cosim
 ratio "MTR 122 released" v_rel_s v_rel_c
 run v_rest_s "MTR 122 at rest 1 s, strong" "$vehicle" --stop-time 1 --from-equilibrium --coupling strong
 run v_rest_c "MTR 122 at rest 1 s, cosim" "$vehicle" --stop-time 1 --from-equilibrium --coupling cosim
 ratio "MTR 122 at rest" v_rest_s v_rest_c
+run v_rest10_s "MTR 122 at rest 10 s, strong" "$vehicle" --stop-time 10 --from-equilibrium --coupling strong
+run v_rest10_c "MTR 122 at rest 10 s, cosim" "$vehicle" --stop-time 10 --from-equilibrium --coupling cosim
+per_second "MTR 122 at rest, strong" v_rest_s v_rest10_s
+per_second "MTR 122 at rest, cosim" v_rest_c v_rest10_c

@@ -136,10 +136,16 @@ std::vector<Column> resolve_variables(const Assembly& a,
   return columns;
 }
 
+// One CSV row at (t, x). The probes are port positions and need only the states; the --var
+// columns may read port forces, outputs or derivatives (which the FMU computes when asked), so
+// with any of them the wrenches are applied too. `violation` gets |G Y|_inf at the point, m.
 std::vector<double> sample(Assembly& a, double t, const Eigen::VectorXd& x,
-                           const Eigen::VectorXd& lambda, const std::vector<Column>& columns) {
-  a.derivatives(t, x, lambda);
-  const Eigen::VectorXd probes = a.probe_rows() * a.port_motions();
+                           const Eigen::VectorXd& lambda, const std::vector<Column>& columns,
+                           double& violation) {
+  if (!columns.empty()) a.set_inputs(t, x, lambda);
+  const Eigen::VectorXd y = columns.empty() ? a.port_motions_at(t, x) : a.port_motions();
+  violation = a.num_multipliers() > 0 ? (a.g() * y).cwiseAbs().maxCoeff() : 0.0;
+  const Eigen::VectorXd probes = a.probe_rows() * y;
   std::vector<double> row{t};
   for (int i = 0; i < probes.size(); ++i) row.push_back(probes[i]);
   for (const Column& c : columns) {
@@ -161,16 +167,19 @@ Trace run(Assembly& a, const SimulateOptions& o, const Eigen::VectorXd& x0,
   const long steps = std::lround(o.stop_time / o.step);
   Progress progress(o.stop_time);
   if (o.coupling == Coupling::strong) {
-    coupling::StrongCoupling sc(a, {.relative_tolerance = o.rtol, .absolute_tolerance = o.atol});
+    coupling::StrongCoupling sc(a, {.relative_tolerance = o.rtol,
+                                    .absolute_tolerance = o.atol,
+                                    .horizon = o.stop_time});
     sc.initialize(0.0, x0);
-    tr.rows.push_back(
-        sample(a, 0.0, sc.states(), sc.multipliers().head(a.num_multipliers()), columns));
+    double violation = 0.0;
+    tr.rows.push_back(sample(a, 0.0, sc.states(), sc.multipliers().head(a.num_multipliers()),
+                             columns, violation));
     for (long k = 1; k <= steps; ++k) {
       const double t = k * o.step;
       sc.advance_to(t);
-      const Eigen::VectorXd x = sc.states();
-      tr.max_violation = std::max(tr.max_violation, a.constraint_violation(t, x));
-      tr.rows.push_back(sample(a, t, x, sc.multipliers().head(a.num_multipliers()), columns));
+      tr.rows.push_back(sample(a, t, sc.states(), sc.multipliers().head(a.num_multipliers()),
+                               columns, violation));
+      tr.max_violation = std::max(tr.max_violation, violation);
       progress.update(t);
     }
     tr.events = sc.events();
@@ -185,11 +194,22 @@ Trace run(Assembly& a, const SimulateOptions& o, const Eigen::VectorXd& x0,
         o.held_interface ? coupling::InterfaceScheme::held : coupling::InterfaceScheme::ramp;
     coupling::CoSimulation cs(a, co);
     cs.initialize(0.0, x0);
-    tr.rows.push_back(sample(a, 0.0, cs.states(), cs.multipliers(), columns));
+    // Without --var columns the probes come from the port outputs of the last step; a column
+    // may be a port force, which the co-simulation views hold as the ramp's start, so with any
+    // the model-exchange instances are set to the step's end (states and reactions) and read.
+    double unused = 0.0;  // the co-simulation reports its own violation after each step
+    auto row = [&] {
+      if (!columns.empty()) return sample(a, cs.time(), cs.states(), cs.multipliers(), columns, unused);
+      const coupling::OutputSample s = cs.sample({});
+      std::vector<double> r{s.time};
+      r.insert(r.end(), s.probe_motion.data(), s.probe_motion.data() + s.probe_motion.size());
+      return r;
+    };
+    tr.rows.push_back(row());
     for (long k = 1; k <= steps; ++k) {
       cs.step();
       tr.max_violation = std::max(tr.max_violation, cs.constraint_violation());
-      tr.rows.push_back(sample(a, cs.time(), cs.states(), cs.multipliers(), columns));
+      tr.rows.push_back(row());
       progress.update(cs.time());
     }
     tr.solver_stats = std::to_string(cs.num_subsystem_steps()) + " component steps";

@@ -177,14 +177,20 @@ FrfResult sweep_frf(const FrfOptions& o, coupling::Assembly& a, const ShakerAt& 
     for (std::size_t k = 0; k < outputs.size(); ++k)
       velocity[k].push_back(s.probe_velocity[outputs[k]]);
   };
+  std::string solver_words;  // what the integrator did (strong coupling)
   if (o.coupling == "strong") {
-    coupling::StrongCoupling sc(a);
+    coupling::StrongCoupling sc(a, {.relative_tolerance = o.rtol,
+                                    .absolute_tolerance = o.atol,
+                                    .horizon = (samples - 1) * o.step,
+                                    .max_order = o.max_order});
     sc.initialize(0.0, x0);
     record(sc.sample(named));
     for (long k = 1; k < samples; ++k) {
       sc.advance_to(k * o.step);
       record(sc.sample(named));
     }
+    solver_words = ", IDA " + std::to_string(sc.num_steps()) + " steps, " +
+                   std::to_string(sc.num_jacobian_evaluations()) + " Newton matrices";
   } else {
     const int substeps = macro_steps_per_sample(o);
     coupling::CoSimulationOptions co;
@@ -228,7 +234,7 @@ FrfResult sweep_frf(const FrfOptions& o, coupling::Assembly& a, const ShakerAt& 
   }
   std::ostringstream w;
   w << "sweep (" << o.coupling << " coupling"
-    << (o.coupling == "cosim" ? ", macro step " + fmt_seconds(o.step / macro_steps_per_sample(o)) : std::string())
+    << (o.coupling == "cosim" ? ", macro step " + fmt_seconds(o.step / macro_steps_per_sample(o)) : solver_words)
     << ", " << shaker.name << "." << o.reference << ", " << stop
     << " s at " << fs << " Hz and " << pre * o.step << " s pre-trigger, H1 over " << e.averages
     << " Hann blocks of " << o.block_length << ")";
@@ -373,6 +379,19 @@ int run_frf(const FrfOptions& o) {
     s << "--macro-step " << o.macro_step << " s must divide --step " << o.step
       << " s into a whole number of co-simulation steps (or be 0: automatic)";
     throw UsageError(s.str());
+  }
+  if (o.tolerances_given && !(sweep && o.coupling == "strong")) {
+    throw UsageError("--rtol/--atol/--max-order set the strong coupling's IDA in a sweep and do "
+                     "nothing with " + std::string(sweep ? "--coupling cosim" : "--method analytic") +
+                     "; drop them or use --method sweep --coupling strong");
+  }
+  if (!(o.rtol > 0.0 && o.rtol < 1.0) || !(o.atol > 0.0) || !std::isfinite(o.atol)) {
+    std::ostringstream s;
+    s << "--rtol must be in (0, 1) and --atol positive, got " << o.rtol << " and " << o.atol;
+    throw UsageError(s.str());
+  }
+  if (o.max_order < 1 || o.max_order > 5) {
+    throw UsageError("--max-order must be 1 .. 5 (BDF), got " + std::to_string(o.max_order));
   }
   if (sweep && (o.block_length < 8 || !(o.overlap >= 0.0 && o.overlap < 1.0))) {
     std::ostringstream s;
@@ -586,6 +605,19 @@ void add_frf_command(CLI::App& app, FrfOptions& options, CLI::App*& cmd) {
   cmd->add_option("--uff-format", o->uff_format, "frf.uff as ascii (dataset 58) or binary (dataset 58b)")
       ->check(CLI::IsMember({"ascii", "binary"}))
       ->capture_default_str();
+  const auto given = [o](const std::string&) { o->tolerances_given = true; };
+  cmd->add_option("--rtol", o->rtol, "sweep, strong: IDA relative tolerance")
+      ->capture_default_str()
+      ->each(given);
+  cmd->add_option("--atol", o->atol,
+                  "sweep, strong: IDA absolute tolerance on the states (m, rad, m/s, rad/s)")
+      ->capture_default_str()
+      ->each(given);
+  cmd->add_option("--max-order", o->max_order,
+                  "sweep, strong: highest BDF order of IDA (1 .. 5; 3 keeps the lightly damped "
+                  "modes above the band stable at the steps the band needs)")
+      ->capture_default_str()
+      ->each(given);
   cmd->add_option("--out", o->out, "Output folder")->capture_default_str();
 }
 

@@ -33,6 +33,13 @@ struct FrfOptions {
   // force: the Shaker's force cell (the structure's FRF); drive_force: its coil force (the FRF
   // of structure and armature together).
   std::string reference = "force";
+  // strong: IDA's relative and absolute (m, rad, m/s, rad/s) tolerances and its highest BDF
+  // order; refused elsewhere. Looser than `simulate`'s 1e-8 / 1e-11 / 5: on the MTR 122 sweep
+  // the FRF moves by at most 0.07 dB and 0.33 degrees against those, in 0.55 of the IDA steps
+  // and a tenth of the Newton matrices (docs/frf.md, "The strong sweep's integrator").
+  double rtol = 1e-6, atol = 1e-9;
+  int max_order = 3;
+  bool tolerances_given = false;
 };
 
 // Static equilibrium, then

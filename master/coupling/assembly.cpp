@@ -379,15 +379,20 @@ Eigen::VectorXd Assembly::wrenches(const Eigen::VectorXd& lambda, const Eigen::V
   return w;
 }
 
-Eigen::VectorXd Assembly::derivatives(double t, const Eigen::VectorXd& x,
-                                      const Eigen::VectorXd& lambda,
-                                      const Eigen::VectorXd& external) {
+void Assembly::set_inputs(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
+                          const Eigen::VectorXd& external) {
   set_point(t, x);
   const int ny = 6 * num_ports_;
   Eigen::VectorXd w = g_.transpose() * lambda;
   if (kb_.nonZeros() + cb_.nonZeros() > 0) w = wrenches(lambda, port_motions(), port_velocities());
   if (external.size() == ny) w += external;
   apply(w);
+}
+
+Eigen::VectorXd Assembly::derivatives(double t, const Eigen::VectorXd& x,
+                                      const Eigen::VectorXd& lambda,
+                                      const Eigen::VectorXd& external) {
+  set_inputs(t, x, lambda, external);
   Eigen::VectorXd dx(n_);
   for (std::size_t s = 0; s < subsystems_.size(); ++s) {
     dx.segment(state_offset_[s], subsystems_[s]->num_states()) = subsystems_[s]->derivatives();
@@ -445,8 +450,12 @@ Eigen::VectorXd Assembly::consistent_multipliers(double t, const Eigen::VectorXd
 
 double Assembly::constraint_violation(double t, const Eigen::VectorXd& x) {
   if (num_multipliers() == 0) return 0.0;
+  return (g_ * port_motions_at(t, x)).cwiseAbs().maxCoeff();
+}
+
+Eigen::VectorXd Assembly::port_motions_at(double t, const Eigen::VectorXd& x) {
   set_point(t, x);
-  return (g_ * port_motions()).cwiseAbs().maxCoeff();
+  return port_motions();
 }
 
 }  // namespace mowersim::coupling

@@ -65,6 +65,12 @@ class Assembly {
   // w = G^T lambda + bushing + external (6P, may be empty) and returns x'.
   Eigen::VectorXd derivatives(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
                               const Eigen::VectorXd& external = {});
+  // The same point set (t, x and the wrenches) without evaluating x': for what reads only
+  // outputs or event indicators there.
+  void set_inputs(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& lambda,
+                  const Eigen::VectorXd& external = {});
+  // Port motions at (t, x) without evaluating derivatives: the states set, nothing applied (6P).
+  Eigen::VectorXd port_motions_at(double t, const Eigen::VectorXd& x);
   // Port motions and velocities at the point last set (6P each).
   Eigen::VectorXd port_motions();
   Eigen::VectorXd port_velocities();

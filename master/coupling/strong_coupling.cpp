@@ -115,7 +115,7 @@ struct StrongCoupling::Impl {
     try {
       const int n = self->n, m = self->m;
       Eigen::Map<const Eigen::VectorXd> z(data(y), self->size);
-      self->assembly.derivatives(t, z.head(n), z.segment(n, m));
+      self->assembly.set_inputs(t, z.head(n), z.segment(n, m));
       const auto& subs = self->assembly.subsystems();
       int k = 0;
       for (std::size_t i = 0; i < subs.size(); ++i) {
@@ -142,6 +142,21 @@ struct StrongCoupling::Impl {
     y.head(n) = x0;
     if (m > 0) y.segment(n, m) = lambda0;
     ypv.head(n) = xp0;
+  }
+
+  // IDA's first-step rule over the rest of the run (options.horizon) instead of the distance to
+  // the first output: h = 1e-3 (horizon - t0), reduced so that h ||x'||_WRMS <= 1/2 in the
+  // error weights 1 / (rtol |x| + atol) of the differential states, and within max_step.
+  void set_initial_step(double t0) {
+    if (!(options.horizon > t0) || n == 0) return;
+    Eigen::Map<const Eigen::VectorXd> y(data(yy.get()), size), ypv(data(yp.get()), size);
+    double h = 1e-3 * (options.horizon - t0);
+    const Eigen::ArrayXd w =
+        1.0 / (options.relative_tolerance * y.head(n).array().abs() + options.absolute_tolerance);
+    const double norm = h * std::sqrt((ypv.head(n).array() * w).square().sum() / n);
+    if (norm > 0.5) h *= 0.5 / norm;
+    if (options.max_step > 0.0) h = std::min(h, options.max_step);
+    check(IDASetInitStep(mem.get(), h), "IDASetInitStep");
   }
 
   // Absolute weights of lambda and mu (they are out of the error test; these serve the Newton
@@ -187,6 +202,7 @@ struct StrongCoupling::Impl {
     // their Newton weights follow it.
     set_multiplier_weights();
     check(IDASVtolerances(mem.get(), options.relative_tolerance, atol.get()), "IDASVtolerances");
+    set_initial_step(tr);
   }
 
   void check(int flag, const char* what) const {
@@ -328,12 +344,14 @@ void StrongCoupling::initialize(double t0, const Eigen::VectorXd& x0_in) {
   s.id = vec("id");
   s.atol = vec("atol");
   s.weights = vec("error weights");
-  s.kept_valid = false;
   s.reuses = 0;
   s.consistent_point(t0, x0_in);
   // consistent_point left the assembly at (x0, lambda0): the GGL direction Dp^T there.
-  const AssemblyBlocks b0 = a.blocks();
-  s.dp0t = SparseMatrix(b0.dp.transpose());
+  s.kept = a.blocks();
+  s.dp0t = SparseMatrix(s.kept.dp.transpose());
+  // They are the blocks of IDA's first Newton matrix too (the point is y below).
+  s.kept_z = Eigen::Map<const Eigen::VectorXd>(data(s.yy.get()), s.size);
+  s.kept_valid = true;
 
   // Pattern: identity + structural blocks (all entries 1, no cancellation).
   const AssemblyBlocks& pb = a.pattern();
@@ -368,8 +386,11 @@ void StrongCoupling::initialize(double t0, const Eigen::VectorXd& x0_in) {
   s.check(IDASVtolerances(mem, s.options.relative_tolerance, s.atol.get()), "IDASVtolerances");
   s.check(IDASetId(mem, s.id.get()), "IDASetId");
   s.check(IDASetSuppressAlg(mem, SUNTRUE), "IDASetSuppressAlg");
+  s.check(IDASetMaxOrd(mem, s.options.max_order), "IDASetMaxOrd");
+  s.check(IDASetDeltaCjLSetup(mem, s.options.newton_matrix_cj_change), "IDASetDeltaCjLSetup");
   s.check(IDASetMaxNumSteps(mem, s.options.max_steps), "IDASetMaxNumSteps");
   if (s.options.max_step > 0.0) s.check(IDASetMaxStep(mem, s.options.max_step), "IDASetMaxStep");
+  s.set_initial_step(t0);
   SUNMatrix jm = SUNSparseMatrix(s.size, s.size, s.pattern.nonZeros(), CSC_MAT, ctx);
   if (!jm) throw std::runtime_error("strong coupling: SUNSparseMatrix failed");
   s.jac.reset(jm);
@@ -465,7 +486,7 @@ OutputSample StrongCoupling::sample(const std::vector<NamedOutput>& outputs) {
   Assembly& a = impl_->assembly;
   OutputSample o;
   o.time = time();
-  a.derivatives(o.time, states(), multipliers().head(a.num_multipliers()));
+  a.set_inputs(o.time, states(), multipliers().head(a.num_multipliers()));
   o.probe_motion = a.probe_rows() * a.port_motions();
   o.probe_velocity = a.probe_rows() * a.port_velocities();
   o.named.resize(static_cast<Eigen::Index>(outputs.size()));

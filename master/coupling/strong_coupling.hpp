@@ -24,7 +24,24 @@ struct StrongCouplingOptions {
   double relative_tolerance = 1e-8;
   double absolute_tolerance = 1e-11;  // on the states (m, rad, m/s, rad/s)
   double max_step = 0.0;              // s; 0: no limit
+  // s: the end time of the run, if known. IDA then takes its first step (at the start and after
+  // each state event) by its own rule, h = 1e-3 of the distance to the end with h ||x'|| <= 1/2
+  // in its error weights, instead of 1e-3 of the distance to the first advance_to: from rest
+  // with 1 ms outputs that started at 1e-6 s and took ~20 doublings, each a Newton matrix.
+  // 0: IDA's default.
+  double horizon = 0.0;
   long max_steps = 1000000;           // internal steps per advance_to
+  // Highest BDF order, 1 .. 5 (IDASetMaxOrd). Orders 3, 4 and 5 are stable only outside a
+  // wedge around the imaginary axis (A(alpha) with alpha 86, 73 and 52 degrees): a lightly
+  // damped mode above the band, damping ratio below cos(alpha), is unstable at large h w, and
+  // IDA keeps cutting its step there. 5 suits transients; a long forced vibration runs faster
+  // at 3 (docs/coupling.md, "Newton matrices and BDF order").
+  int max_order = 5;
+  // A new Newton matrix when cj = alpha / h has moved by more than this fraction since the last
+  // (IDASetDeltaCjLSetup; IDA's own is 0.25). Each costs a KLU refactorization (~13 ms on the
+  // MTR 122), while IDA scales the Newton correction by 2 / (1 + cj / cj_old) for a stale one:
+  // 0.6 saved 40 % of a forced run for 3 % more residuals (docs/coupling.md).
+  double newton_matrix_cj_change = 0.6;
   bool locate_events = true;          // root-find the subsystems' event indicators
   // true: IDA stops exactly at each advance_to time (IDASetStopTime). false: it steps past and
   // the states there are IDA's interpolant (its own accuracy); with outputs every 1 ms the
@@ -75,7 +92,7 @@ class StrongCoupling {
   long num_jacobian_reuses() const;
 
   // The probes' motion and velocity and the `outputs` at time(), states() and the
-  // multipliers: sets the assembly's model-exchange point there (Assembly::derivatives), then
+  // multipliers: sets the assembly's model-exchange point there (Assembly::set_inputs), then
   // reads each output (Subsystem::real_variable). Call after initialize or advance_to. Throws
   // what the subsystems throw for an unknown variable.
   OutputSample sample(const std::vector<NamedOutput>& outputs);

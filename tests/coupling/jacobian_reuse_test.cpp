@@ -31,10 +31,16 @@ struct StrongRun {
   long jacobians = 0, reuses = 0;
 };
 
+// IDA's own rule for new Newton matrices (cj moved by 25 %): on a system at rest, nearly every
+// step, which is what these tests need to see the reuse (the coupling's default asks for fewer).
+constexpr double kIdaCjChange = 0.25;
+
 StrongRun run_strong(Assembly& a, const Eigen::VectorXd& x0, bool reuse, double t_end,
-                     int outputs) {
+                     int outputs, double horizon = 0.0, double cj_change = kIdaCjChange) {
   StrongCouplingOptions o;
   o.reuse_jacobian = reuse;
+  o.horizon = horizon;
+  o.newton_matrix_cj_change = cj_change;
   StrongCoupling sc(a, o);
   sc.initialize(0.0, x0);
   StrongRun r;
@@ -80,8 +86,31 @@ TEST(JacobianReuse, BeamOnTiresAtRestEvaluatesTheJacobiansOnce) {
                   fresh = run_strong(*a, eq.x, false, 0.2, 4);
   expect_same_solution(kept, fresh, eq.x);
   EXPECT_GT(fresh.jacobians, 5);
-  EXPECT_EQ(kept.jacobians - kept.reuses, 1)
+  // Once: the blocks evaluated at the start point (initialize) serve every Newton matrix.
+  EXPECT_EQ(kept.jacobians - kept.reuses, 0)
       << kept.jacobians << " Newton matrices, " << kept.reuses << " from kept blocks";
+}
+
+// The first step over the run's horizon: at rest with outputs every 1 ms IDA's own rule starts
+// at 1e-6 s and doubles its step ~20 times, a Newton matrix each; over the horizon (1 s) it
+// starts at 1 ms. Released, the step is bounded by h ||x'|| <= 1/2 either way: the same
+// solution to the tolerance.
+TEST(FirstStep, OverTheHorizonSavesTheRampFromRestAndKeepsTheSolution) {
+  auto a = load("example/beam_on_tires.ssd");
+  const StaticEquilibrium eq = solve_static_equilibrium(*a, a->start_states());
+  const StrongRun own = run_strong(*a, eq.x, true, 1.0, 1000),
+                  horizon = run_strong(*a, eq.x, true, 1.0, 1000, 1.0);
+  expect_same_solution(horizon, own, eq.x);
+  EXPECT_GE(own.jacobians, 18);
+  EXPECT_LE(horizon.jacobians, 12) << "with IDA's own first step: " << own.jacobians;
+  // And with the coupling's default cj change (0.6) a Newton matrix lasts two doublings.
+  const StrongRun fewer = run_strong(*a, eq.x, true, 1.0, 1000, 1.0, StrongCouplingOptions{}.newton_matrix_cj_change);
+  expect_same_solution(fewer, own, eq.x);
+  EXPECT_LE(fewer.jacobians, 6) << "with cj change 0.25: " << horizon.jacobians;
+  const Eigen::VectorXd start = a->start_states();
+  const StrongRun released_own = run_strong(*a, start, true, 0.05, 50),
+                  released_horizon = run_strong(*a, start, true, 0.05, 50, 0.05);
+  expect_same_solution(released_horizon, released_own, start);
 }
 
 }  // namespace

@@ -232,5 +232,37 @@ TEST(FrfCommand, MacroStepMustDivideTheSamplingStep) {
   EXPECT_THAT(error_of("0.00025"), ::testing::Not(::testing::HasSubstr("--macro-step")));
 }
 
+// IDA's tolerances and order belong to the strong sweep: refused with the co-simulation or the analytic
+// method, and checked by value; with the strong sweep they pass (the run then fails only for
+// want of a Shaker here).
+TEST(FrfCommand, TolerancesOnlyForTheStrongSweep) {
+  const fs::path dir = fs::temp_directory_path() / "mowersim_frf_command_tolerance_test";
+  fs::remove_all(dir);
+  const fs::path ssd = write_system(dir);
+  const auto error_of = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args{"frf", ssd.string(), "--input", "P1", "--out", (dir / "out").string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    try {
+      run(args);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_THAT(error_of({"--rtol", "1e-7"}), ::testing::HasSubstr("do nothing with --method analytic"));
+  EXPECT_THAT(error_of({"--method", "sweep", "--coupling", "cosim", "--atol", "1e-9"}),
+              ::testing::HasSubstr("do nothing with --coupling cosim"));
+  EXPECT_THAT(error_of({"--method", "sweep", "--rtol", "2"}),
+              ::testing::HasSubstr("--rtol must be in (0, 1) and --atol positive, got 2 and 1e-09"));
+  EXPECT_THAT(error_of({"--method", "sweep", "--coupling", "cosim", "--max-order", "5"}),
+              ::testing::HasSubstr("--rtol/--atol/--max-order set the strong coupling's IDA"));
+  EXPECT_THAT(error_of({"--method", "sweep", "--max-order", "6"}),
+              ::testing::HasSubstr("--max-order must be 1 .. 5 (BDF), got 6"));
+  const std::string accepted =
+      error_of({"--method", "sweep", "--rtol", "1e-7", "--atol", "1e-10", "--max-order", "5"});
+  EXPECT_THAT(accepted, ::testing::Not(::testing::HasSubstr("--rtol")));
+  EXPECT_THAT(accepted, ::testing::Not(::testing::HasSubstr("--max-order")));
+}
+
 }  // namespace
 }  // namespace mowersim::cli
