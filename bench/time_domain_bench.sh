@@ -5,7 +5,7 @@
 # included). Prints wall and CPU (user + system) seconds, peak RSS, the run's own summary and
 # the strong / co-simulation ratio of wall time; at rest also 10 s, and the cost per simulated
 # second of the nine seconds more (the runs' own wall times: loading, statics and the start
-# left out). A run longer than LIMIT seconds (default 120) is stopped and reported as such.
+# left out), the co-simulation also with its macro-step control (--max-macro-step 0.064). A run longer than LIMIT seconds (default 120) is stopped and reported as such.
 # Usage: bench/time_domain_bench.sh [BUILD]   (LIMIT=600 bench/time_domain_bench.sh for more)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -68,6 +68,9 @@ run ex_rest10_s "beam_on_tires at rest 10 s, strong" "$example" --stop-time 10 -
 run ex_rest10_c "beam_on_tires at rest 10 s, cosim" "$example" --stop-time 10 --from-equilibrium --coupling cosim
 per_second "beam_on_tires at rest, strong" ex_rest_s ex_rest10_s
 per_second "beam_on_tires at rest, cosim" ex_rest_c ex_rest10_c
+run ex_rest_m "beam_on_tires at rest 1 s, cosim, macro <= 64 ms" "$example" --stop-time 1 --from-equilibrium --coupling cosim --max-macro-step 0.064
+run ex_rest10_m "beam_on_tires at rest 10 s, cosim, macro <= 64 ms" "$example" --stop-time 10 --from-equilibrium --coupling cosim --max-macro-step 0.064
+per_second "beam_on_tires at rest, cosim, macro <= 64 ms" ex_rest_m ex_rest10_m
 run v_rel_s "MTR 122 released 0.2 s, strong" "$vehicle" --stop-time 0.2 --coupling strong
 run v_rel_c "MTR 122 released 0.2 s, cosim" "$vehicle" --stop-time 0.2 --coupling cosim
 ratio "MTR 122 released" v_rel_s v_rel_c
@@ -78,3 +81,6 @@ run v_rest10_s "MTR 122 at rest 10 s, strong" "$vehicle" --stop-time 10 --from-e
 run v_rest10_c "MTR 122 at rest 10 s, cosim" "$vehicle" --stop-time 10 --from-equilibrium --coupling cosim
 per_second "MTR 122 at rest, strong" v_rest_s v_rest10_s
 per_second "MTR 122 at rest, cosim" v_rest_c v_rest10_c
+run v_rest_m "MTR 122 at rest 1 s, cosim, macro <= 64 ms" "$vehicle" --stop-time 1 --from-equilibrium --coupling cosim --max-macro-step 0.064
+run v_rest10_m "MTR 122 at rest 10 s, cosim, macro <= 64 ms" "$vehicle" --stop-time 10 --from-equilibrium --coupling cosim --max-macro-step 0.064
+per_second "MTR 122 at rest, cosim, macro <= 64 ms" v_rest_m v_rest10_m

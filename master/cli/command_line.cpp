@@ -78,6 +78,10 @@ Command add_simulate_command(CLI::App& app) {
   CLI::Option* interface_opt =
       c->add_option("--interface", *interface, kInterfaceHelp)->check(one_of({"ramp", "held"}));
   c->add_option("--step", o->step, kStepHelp);
+  c->add_option("--max-macro-step", o->max_macro_step,
+                "cosim only: the macro step may grow to this (--step times a power of two) while "
+                "the reactions follow their ramps; probes between macro steps interpolated; "
+                "0: fixed at --step");
   c->add_option("--out", o->out, "Output folder");
   c->add_option("--var", o->variables,
                 "Extra column <component>.<variable>: a state, an output or a port quantity "

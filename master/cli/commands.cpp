@@ -192,6 +192,7 @@ Trace run(Assembly& a, const SimulateOptions& o, const Eigen::VectorXd& x0,
     co.step = o.step;
     co.scheme =
         o.held_interface ? coupling::InterfaceScheme::held : coupling::InterfaceScheme::ramp;
+    co.max_step_multiple = o.max_macro_step > 0.0 ? static_cast<int>(std::lround(o.max_macro_step / o.step)) : 1;
     coupling::CoSimulation cs(a, co);
     cs.initialize(0.0, x0);
     // Without --var columns the probes come from the port outputs of the last step; a column
@@ -207,12 +208,29 @@ Trace run(Assembly& a, const SimulateOptions& o, const Eigen::VectorXd& x0,
     };
     tr.rows.push_back(row());
     for (long k = 1; k <= steps; ++k) {
-      cs.step();
-      tr.max_violation = std::max(tr.max_violation, cs.constraint_violation());
-      tr.rows.push_back(row());
-      progress.update(cs.time());
+      const double t = k * o.step;
+      // With --max-macro-step a macro step may span several outputs: those inside it are
+      // interpolated (CoSimulation::probes_at); --var columns are refused then.
+      while (cs.time() < t - 1e-9 * o.step) {
+        cs.step();
+        tr.max_violation = std::max(tr.max_violation, cs.constraint_violation());
+      }
+      if (co.max_step_multiple == 1) {
+        tr.rows.push_back(row());
+      } else {
+        const coupling::OutputSample s = cs.probes_at(t);
+        std::vector<double> r{t};
+        r.insert(r.end(), s.probe_motion.data(), s.probe_motion.data() + s.probe_motion.size());
+        tr.rows.push_back(std::move(r));
+      }
+      progress.update(t);
     }
     tr.solver_stats = std::to_string(cs.num_subsystem_steps()) + " component steps";
+    if (co.max_step_multiple > 1) {
+      std::ostringstream w;
+      w << ", macro step up to " << o.max_macro_step << " s, " << cs.macro_step() << " s at the end";
+      tr.solver_stats += w.str();
+    }
   }
   tr.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return tr;
@@ -236,6 +254,28 @@ void check_coupling_options(bool strong, bool cosim, bool interface_given, bool 
                                  "nothing with --coupling ") +
                      coupling_name +
                      " (its accuracy is set by --step); drop them or use --coupling strong");
+  }
+}
+
+// --max-macro-step: co-simulation, ramp scheme, no --var columns, and 2^k times --step.
+void check_max_macro_step(const SimulateOptions& o) {
+  if (o.max_macro_step == 0.0) return;
+  const double ratio = o.max_macro_step / o.step;
+  const long k = std::lround(std::log2(std::max(ratio, 1.0)));
+  if (!(ratio >= 1.0) || k > 20 || std::abs(ratio - std::ldexp(1.0, static_cast<int>(k))) > 1e-9 * ratio) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "--max-macro-step %g s must be --step %g s times a power of two (or 0: fixed)",
+                  o.max_macro_step, o.step);
+    throw UsageError(buf);
+  }
+  if (o.coupling != Coupling::cosim || o.held_interface) {
+    throw UsageError("--max-macro-step is the co-simulation's macro-step control with the ramp "
+                     "interface; drop it or use --coupling cosim --interface ramp");
+  }
+  if (!o.variables.empty()) {
+    throw UsageError("--max-macro-step interpolates the probes between macro steps; --var "
+                     "columns cannot be, drop one of them");
   }
 }
 
@@ -299,6 +339,7 @@ int simulate(const SimulateOptions& o) {
   const std::string name = strong ? "strong" : "cosim";
   check_coupling_options(strong, !strong, o.interface_given, o.tolerances_given, name.c_str());
   check_tolerances(o.rtol, o.atol);
+  check_max_macro_step(o);
   check_input_file(o.ssd, "system file");
   check_output_folder(o.out);
   system::SystemSpec spec;

@@ -53,6 +53,9 @@ struct SimulateOptions {
   // chosen coupling is a UsageError, not silently ignored.
   bool interface_given = false;
   bool tolerances_given = false;
+  // Co-simulation: the macro step may grow to this (s, --step times a power of two) while the
+  // reactions follow their ramps (CoSimulationOptions::max_step_multiple); 0: fixed at --step.
+  double max_macro_step = 0.0;
   // Accept joints whose two ports are apart in the reference pose (checks.hpp).
   bool accept_offsets = false;
 };

@@ -1,5 +1,6 @@
 #include "master/coupling/cosimulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -9,6 +10,15 @@ namespace mowersim::coupling {
 CoSimulation::CoSimulation(Assembly& assembly, CoSimulationOptions options)
     : assembly_(assembly), options_(options) {
   if (!(options_.step > 0.0)) throw std::runtime_error("co-simulation: macro step must be > 0");
+  const int multiple = options_.max_step_multiple;
+  if (multiple < 1 || (multiple & (multiple - 1)) != 0 || multiple > (1 << 20)) {
+    throw std::runtime_error("co-simulation: the largest macro step must be a power of two times "
+                             "the step, got " + std::to_string(multiple));
+  }
+  while ((1 << max_level_) < multiple) ++max_level_;
+  if (max_level_ > 0 && options_.scheme != InterfaceScheme::ramp) {
+    throw std::runtime_error("co-simulation: a variable macro step needs the ramp interface scheme");
+  }
   const auto& subs = assembly_.subsystems();
   for (std::size_t s = 0; s < subs.size(); ++s) all_.push_back(static_cast<int>(s));
   // Which subsystems each multiplier's reaction G^T e_j reaches.
@@ -78,7 +88,12 @@ void CoSimulation::initialize(double t0, const Eigen::VectorXd& x0_in,
   y_ = Eigen::VectorXd::Zero(6 * assembly_.num_ports());
   yv_ = y_;
   gather(all_);
-  jacobian_ready_ = false;
+  jacobian_lu_.clear();
+  level_ = calm_ = 0;
+  last_step_ = 0.0;
+  t_start_ = t0;
+  y_before_ = y_;
+  yv_before_ = yv_;
   violation_ = assembly_.num_multipliers() ? (assembly_.g() * y_).cwiseAbs().maxCoeff() : 0.0;
 }
 
@@ -88,7 +103,7 @@ void CoSimulation::apply(const Eigen::VectorXd& p, const std::vector<int>& which
   const bool ramp = options_.scheme == InterfaceScheme::ramp;
   const Eigen::VectorXd w = assembly_.wrenches(ramp ? p.head(m) : p, y_start_, yv_start_);
   Eigen::VectorXd rate;
-  if (ramp) rate = assembly_.g().transpose() * ((p.tail(m) - p.head(m)) / options_.step);
+  if (ramp) rate = assembly_.g().transpose() * ((p.tail(m) - p.head(m)) / macro_step());
   const auto& subs = assembly_.subsystems();
   for (int s : which) {
     const int p0 = assembly_.port_offset(s);
@@ -102,7 +117,7 @@ void CoSimulation::apply(const Eigen::VectorXd& p, const std::vector<int>& which
 void CoSimulation::step_all(const std::vector<int>& which) {
   const auto& subs = assembly_.subsystems();
   for (int s : which) {
-    subs[s]->cs_do_step(time(), options_.step);
+    subs[s]->cs_do_step(time(), macro_step());
     ++subsystem_steps_;
   }
 }
@@ -123,10 +138,10 @@ Eigen::VectorXd CoSimulation::interface_residual() const {
   // mass, makes the error grow by about -1.7 per step at the stiff ports of a flexible
   // component (tests/coupling/flexible_case_test.cpp); the position-level residual keeps every
   // case bounded (velocity errors are not damped by the scheme, only by the components).
-  if (options_.scheme == InterfaceScheme::held) return assembly_.g() * y_ / options_.step;
+  if (options_.scheme == InterfaceScheme::held) return assembly_.g() * y_ / macro_step();
   const auto m = lambda_.size();
   Eigen::VectorXd r(2 * m);
-  r.head(m) = assembly_.g() * y_ / options_.step;
+  r.head(m) = assembly_.g() * y_ / macro_step();
   r.tail(m) = assembly_.g() * yv_;
   return r;
 }
@@ -150,55 +165,92 @@ void CoSimulation::build_interface_jacobian(const Eigen::VectorXd& r0) {
     y_ = y_base;
     yv_ = yv_base;
   }
-  jacobian_lu_.compute(j);
-  const double rcond = jacobian_lu_.rcond();
+  Eigen::PartialPivLU<Eigen::MatrixXd>& lu = jacobian_lu_[level_];
+  lu.compute(j);
+  const double rcond = lu.rcond();
   if (!(rcond > 1e-14)) {
     throw std::runtime_error("co-simulation: the interface Jacobian dr/dlambda is singular "
                              "(reciprocal condition " + std::to_string(rcond) + ")");
   }
-  jacobian_ready_ = true;
 }
 
-void CoSimulation::step() {
+double CoSimulation::attempt_step() {
   const auto& subs = assembly_.subsystems();
   const int m = assembly_.num_multipliers();
-  y_start_ = y_;
-  yv_start_ = yv_;
-  for (const auto& s : subs) s->cs_save_state();
+  Eigen::VectorXd predicted;
   if (options_.scheme == InterfaceScheme::ramp) {
-    // Predict: continue the last ramp (exact for reactions linear in time).
+    // Predict: continue the last ramp over this step's length (exact for reactions linear in
+    // time).
     const Eigen::VectorXd last_a = lambda_a_;
     lambda_a_ = lambda_;
-    lambda_ += lambda_ - last_a;
+    if (last_step_ > 0.0) lambda_ += (lambda_ - last_a) * (macro_step() / last_step_);
+    predicted = unknowns();
   }
   apply(unknowns(), all_);
   step_all(all_);
   gather(all_);
   last_iterations_ = 0;
-  if (m > 0) {
-    Eigen::VectorXd r = interface_residual();
-    // Right after the finite differences the touched subsystems hold perturbed steps: correct
-    // (and so re-step everyone) at least once.
-    bool must_correct = false;
-    if (!jacobian_ready_) {
-      build_interface_jacobian(r);
-      must_correct = true;
-    }
-    while (must_correct || (r.cwiseAbs().maxCoeff() > options_.tolerance &&
-                            last_iterations_ < options_.max_iterations)) {
-      must_correct = false;
-      set_unknowns(unknowns() - jacobian_lu_.solve(r));
-      for (const auto& s : subs) s->cs_restore_state();
-      apply(unknowns(), all_);
-      step_all(all_);
-      gather(all_);
-      r = interface_residual();
-      ++last_iterations_;
-    }
-    residual_ = r.cwiseAbs().maxCoeff();
-    violation_ = (assembly_.g() * y_).cwiseAbs().maxCoeff();
+  if (m == 0) return 0.0;
+  Eigen::VectorXd r = interface_residual();
+  // Right after the finite differences the touched subsystems hold perturbed steps: correct
+  // (and so re-step everyone) at least once.
+  bool must_correct = false;
+  if (!jacobian_lu_.count(level_)) {
+    build_interface_jacobian(r);
+    must_correct = true;
   }
-  ++tick_;
+  const Eigen::PartialPivLU<Eigen::MatrixXd>& lu = jacobian_lu_.at(level_);
+  while (must_correct || (r.cwiseAbs().maxCoeff() > options_.tolerance &&
+                          last_iterations_ < options_.max_iterations)) {
+    must_correct = false;
+    set_unknowns(unknowns() - lu.solve(r));
+    for (const auto& s : subs) s->cs_restore_state();
+    apply(unknowns(), all_);
+    step_all(all_);
+    gather(all_);
+    r = interface_residual();
+    ++last_iterations_;
+  }
+  residual_ = r.cwiseAbs().maxCoeff();
+  violation_ = (assembly_.g() * y_).cwiseAbs().maxCoeff();
+  if (max_level_ == 0) return 0.0;
+  const Eigen::VectorXd p = unknowns();
+  return ((p - predicted).array().abs() /
+          (options_.reaction_atol + options_.reaction_rtol * p.array().abs()))
+      .maxCoeff();
+}
+
+void CoSimulation::step() {
+  // Steps in a row within a tenth of the tolerance before the macro step doubles: a single calm
+  // step (a reaction passing through its extremum) is no sign that the motion has settled.
+  constexpr int kCalmSteps = 4;
+  const auto& subs = assembly_.subsystems();
+  y_start_ = y_;
+  yv_start_ = yv_;
+  const Eigen::VectorXd lambda_a0 = lambda_a_, lambda0 = lambda_;
+  for (const auto& s : subs) s->cs_save_state();
+  double error = attempt_step();
+  while (error > 1.0 && level_ > 0) {
+    // Missed: back to the start, half the step.
+    for (const auto& s : subs) s->cs_restore_state();
+    lambda_a_ = lambda_a0;
+    lambda_ = lambda0;
+    y_ = y_start_;
+    yv_ = yv_start_;
+    --level_;
+    calm_ = 0;
+    error = attempt_step();
+  }
+  t_start_ = time();
+  y_before_ = y_start_;
+  yv_before_ = yv_start_;
+  last_step_ = macro_step();
+  tick_ += std::int64_t{1} << level_;
+  calm_ = error <= 0.1 ? calm_ + 1 : 0;
+  if (calm_ >= kCalmSteps && level_ < max_level_) {
+    ++level_;
+    calm_ = 0;
+  }
 }
 
 void CoSimulation::advance_to(double t) {
@@ -214,6 +266,35 @@ Eigen::VectorXd CoSimulation::states() {
         subs[s]->cs_states();
   }
   return x;
+}
+
+OutputSample CoSimulation::probes_at(double t) const {
+  const double end = time(), h = end - t_start_;
+  const double slack = 1e-9 * options_.step;
+  if (!(t >= t_start_ - slack && t <= end + slack)) {
+    throw std::runtime_error("co-simulation: probes at t = " + std::to_string(t) +
+                             " s, outside the last macro step [" + std::to_string(t_start_) + ", " +
+                             std::to_string(end) + "] s");
+  }
+  OutputSample o;
+  o.time = t;
+  if (h <= slack) {
+    o.probe_motion = assembly_.probe_rows() * y_;
+    o.probe_velocity = assembly_.probe_rows() * yv_;
+    return o;
+  }
+  // Cubic Hermite on [t_start, end] from the motions and velocities at both ends.
+  const double s = std::clamp((t - t_start_) / h, 0.0, 1.0), s2 = s * s, s3 = s2 * s;
+  const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2,
+               h11 = s3 - s2;
+  const Eigen::VectorXd y = h00 * y_before_ + h10 * h * yv_before_ + h01 * y_ + h11 * h * yv_;
+  // The derivative of the same cubic.
+  const double d00 = (6 * s2 - 6 * s) / h, d10 = 3 * s2 - 4 * s + 1, d01 = (-6 * s2 + 6 * s) / h,
+               d11 = 3 * s2 - 2 * s;
+  const Eigen::VectorXd yv = d00 * y_before_ + d10 * yv_before_ + d01 * y_ + d11 * yv_;
+  o.probe_motion = assembly_.probe_rows() * y;
+  o.probe_velocity = assembly_.probe_rows() * yv;
+  return o;
 }
 
 OutputSample CoSimulation::sample(const std::vector<NamedOutput>& outputs) {

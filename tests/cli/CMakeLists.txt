@@ -75,6 +75,15 @@ cli_expect(TolerancesWithCosimulationAreRefused 2
 cli_expect(StopTimeBetweenTwoStepsIsRefusedWithTheMultiples 2
   "--stop-time 0.01 s is not a multiple of --step 0.003 s \\(3.333 steps\\).*would end at 0.009 s: give --stop-time 0.009 or 0.012 s"
   simulate ${example} --stop-time 0.01 --step 0.003 --out ${out}/bad)
+cli_expect(MaxMacroStepWithStrongCouplingIsRefused 2
+  "--max-macro-step is the co-simulation's macro-step control with the ramp interface"
+  simulate ${example} --stop-time 0.01 --coupling strong --max-macro-step 0.008 --out ${out}/bad)
+cli_expect(MaxMacroStepNotAPowerOfTwoOfTheStepIsRefused 2
+  "--max-macro-step 0.006 s must be --step 0.001 s times a power of two \\(or 0: fixed\\)"
+  simulate ${example} --stop-time 0.01 --coupling cosim --max-macro-step 0.006 --out ${out}/bad)
+cli_expect(MaxMacroStepWithVarColumnsIsRefused 2
+  "--max-macro-step interpolates the probes between macro steps; --var columns cannot be"
+  simulate ${example} --stop-time 0.01 --coupling cosim --max-macro-step 0.008 --var body.q.cog.uz --out ${out}/bad)
 cli_expect(TransientOptionWithNoTransientIsRefused 2
   "--stop-time excludes --no-transient"
   analyze ${example} --no-transient --stop-time 2 --out ${out}/bad)

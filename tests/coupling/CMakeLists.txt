@@ -9,6 +9,7 @@ add_executable(coupling_tests
   modal_test.cpp
   jacobian_groups_test.cpp
   jacobian_reuse_test.cpp
+  macro_step_test.cpp
 )
 target_link_libraries(coupling_tests PRIVATE mowersim_coupling mowersim_cb_plate mowersim_system GTest::gtest GTest::gtest_main)
 target_compile_definitions(coupling_tests PRIVATE MOWERSIM_FMU_DIR="${MOWERSIM_FMU_DIR}"
