@@ -56,31 +56,23 @@ per_second() {  # per_second LABEL KEY_1S KEY_10S: (own wall at 10 s - at 1 s) /
     printf '  %-42s per simulated second: %.3f s\n' "$1" "$(awk "BEGIN{print ($b - $a) / 9}")"
   fi
 }
-example=vehicles/example/beam_on_tires.ssd
-vehicle=vehicles/mtr122/mtr122.ssd
-run ex_rel_s "beam_on_tires released 0.2 s, strong" "$example" --stop-time 0.2 --coupling strong
-run ex_rel_c "beam_on_tires released 0.2 s, cosim" "$example" --stop-time 0.2 --coupling cosim
-ratio "beam_on_tires released" ex_rel_s ex_rel_c
-run ex_rest_s "beam_on_tires at rest 1 s, strong" "$example" --stop-time 1 --from-equilibrium --coupling strong
-run ex_rest_c "beam_on_tires at rest 1 s, cosim" "$example" --stop-time 1 --from-equilibrium --coupling cosim
-ratio "beam_on_tires at rest" ex_rest_s ex_rest_c
-run ex_rest10_s "beam_on_tires at rest 10 s, strong" "$example" --stop-time 10 --from-equilibrium --coupling strong
-run ex_rest10_c "beam_on_tires at rest 10 s, cosim" "$example" --stop-time 10 --from-equilibrium --coupling cosim
-per_second "beam_on_tires at rest, strong" ex_rest_s ex_rest10_s
-per_second "beam_on_tires at rest, cosim" ex_rest_c ex_rest10_c
-run ex_rest_m "beam_on_tires at rest 1 s, cosim, macro <= 64 ms" "$example" --stop-time 1 --from-equilibrium --coupling cosim --max-macro-step 0.064
-run ex_rest10_m "beam_on_tires at rest 10 s, cosim, macro <= 64 ms" "$example" --stop-time 10 --from-equilibrium --coupling cosim --max-macro-step 0.064
-per_second "beam_on_tires at rest, cosim, macro <= 64 ms" ex_rest_m ex_rest10_m
-run v_rel_s "MTR 122 released 0.2 s, strong" "$vehicle" --stop-time 0.2 --coupling strong
-run v_rel_c "MTR 122 released 0.2 s, cosim" "$vehicle" --stop-time 0.2 --coupling cosim
-ratio "MTR 122 released" v_rel_s v_rel_c
-run v_rest_s "MTR 122 at rest 1 s, strong" "$vehicle" --stop-time 1 --from-equilibrium --coupling strong
-run v_rest_c "MTR 122 at rest 1 s, cosim" "$vehicle" --stop-time 1 --from-equilibrium --coupling cosim
-ratio "MTR 122 at rest" v_rest_s v_rest_c
-run v_rest10_s "MTR 122 at rest 10 s, strong" "$vehicle" --stop-time 10 --from-equilibrium --coupling strong
-run v_rest10_c "MTR 122 at rest 10 s, cosim" "$vehicle" --stop-time 10 --from-equilibrium --coupling cosim
-per_second "MTR 122 at rest, strong" v_rest_s v_rest10_s
-per_second "MTR 122 at rest, cosim" v_rest_c v_rest10_c
-run v_rest_m "MTR 122 at rest 1 s, cosim, macro <= 64 ms" "$vehicle" --stop-time 1 --from-equilibrium --coupling cosim --max-macro-step 0.064
-run v_rest10_m "MTR 122 at rest 10 s, cosim, macro <= 64 ms" "$vehicle" --stop-time 10 --from-equilibrium --coupling cosim --max-macro-step 0.064
-per_second "MTR 122 at rest, cosim, macro <= 64 ms" v_rest_m v_rest10_m
+# system KEY LABEL SSD: released 0.2 s and at rest 1 s and 10 s, both couplings, and the
+# co-simulation at rest with its macro-step control.
+system() {
+  local k=$1 name=$2 ssd=$3
+  local rest=(--from-equilibrium) macro=(--coupling cosim --max-macro-step 0.064)
+  run "${k}_rel_s" "$name released 0.2 s, strong" "$ssd" --stop-time 0.2 --coupling strong
+  run "${k}_rel_c" "$name released 0.2 s, cosim" "$ssd" --stop-time 0.2 --coupling cosim
+  ratio "$name released" "${k}_rel_s" "${k}_rel_c"
+  for t in 1 10; do
+    run "${k}_rest${t}_s" "$name at rest $t s, strong" "$ssd" --stop-time $t "${rest[@]}" --coupling strong
+    run "${k}_rest${t}_c" "$name at rest $t s, cosim" "$ssd" --stop-time $t "${rest[@]}" --coupling cosim
+    run "${k}_rest${t}_m" "$name at rest $t s, cosim, macro <= 64 ms" "$ssd" --stop-time $t "${rest[@]}" "${macro[@]}"
+  done
+  ratio "$name at rest" "${k}_rest1_s" "${k}_rest1_c"
+  per_second "$name at rest, strong" "${k}_rest1_s" "${k}_rest10_s"
+  per_second "$name at rest, cosim" "${k}_rest1_c" "${k}_rest10_c"
+  per_second "$name at rest, cosim, macro <= 64 ms" "${k}_rest1_m" "${k}_rest10_m"
+}
+system ex beam_on_tires vehicles/example/beam_on_tires.ssd
+system v "MTR 122" vehicles/mtr122/mtr122.ssd

@@ -4,27 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "master/coupling/assembly.hpp"
-#include "master/coupling/fmu_subsystem.hpp"
 #include "master/coupling/statics.hpp"
 #include "master/coupling/strong_coupling.hpp"
-#include "master/system/ssd_reader.hpp"
+#include "tests/coupling/bundled_system.hpp"
 
 namespace mowersim::coupling::testing {
 namespace {
-
-std::unique_ptr<Assembly> load(const std::string& ssd) {
-  const system::SystemSpec spec =
-      system::read_ssd(std::filesystem::path(MOWERSIM_SOURCE_DIR) / "vehicles" / ssd);
-  std::vector<std::unique_ptr<Subsystem>> subs;
-  for (const auto& c : spec.components)
-    subs.push_back(std::make_unique<FmuSubsystem>(c, spec.gravity));
-  return std::make_unique<Assembly>(std::move(subs), spec.joints, spec.probes);
-}
 
 struct StrongRun {
   Eigen::MatrixXd states;  // one row per output time
@@ -69,7 +58,7 @@ void expect_same_solution(const StrongRun& kept, const StrongRun& fresh,
 // Released from the reference pose the rigid body drops onto its tires and rings: the point
 // moves, and the kept blocks are used only where it has not.
 TEST(JacobianReuse, ReleasedRigidBodyOnTiresFollowsTheSameSolution) {
-  auto a = load("example/rigid_body_on_tires.ssd");
+  auto a = load_bundled("example/rigid_body_on_tires.ssd");
   const Eigen::VectorXd x0 = a->start_states();
   const StrongRun kept = run_strong(*a, x0, true, 0.5, 50),
                   fresh = run_strong(*a, x0, false, 0.5, 50);
@@ -80,7 +69,7 @@ TEST(JacobianReuse, ReleasedRigidBodyOnTiresFollowsTheSameSolution) {
 // At rest from the static equilibrium nothing moves: the steps double and IDA asks for a Newton
 // matrix at nearly every step, all at the same point. One evaluation serves them all.
 TEST(JacobianReuse, BeamOnTiresAtRestEvaluatesTheJacobiansOnce) {
-  auto a = load("example/beam_on_tires.ssd");
+  auto a = load_bundled("example/beam_on_tires.ssd");
   const StaticEquilibrium eq = solve_static_equilibrium(*a, a->start_states());
   const StrongRun kept = run_strong(*a, eq.x, true, 0.2, 4),
                   fresh = run_strong(*a, eq.x, false, 0.2, 4);
@@ -96,7 +85,7 @@ TEST(JacobianReuse, BeamOnTiresAtRestEvaluatesTheJacobiansOnce) {
 // starts at 1 ms. Released, the step is bounded by h ||x'|| <= 1/2 either way: the same
 // solution to the tolerance.
 TEST(FirstStep, OverTheHorizonSavesTheRampFromRestAndKeepsTheSolution) {
-  auto a = load("example/beam_on_tires.ssd");
+  auto a = load_bundled("example/beam_on_tires.ssd");
   const StaticEquilibrium eq = solve_static_equilibrium(*a, a->start_states());
   const StrongRun own = run_strong(*a, eq.x, true, 1.0, 1000),
                   horizon = run_strong(*a, eq.x, true, 1.0, 1000, 1.0);

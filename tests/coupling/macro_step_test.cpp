@@ -1,32 +1,21 @@
 // The co-simulation's macro-step control (CoSimulationOptions::max_step_multiple) against the
-// fixed macro step on the bundled examples built from their FMUs: at rest the step grows to its
-// limit and nothing moves; released, the step stays at its base while the motion rings and
+// fixed macro step on the bundled examples built from their FMUs: at rest the step grows and
+// the probes stay; released, the step stays at its base while the motion rings and
 // grows as it settles, and the probes (interpolated between macro steps) follow the fixed-step
 // run.
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "master/coupling/assembly.hpp"
 #include "master/coupling/cosimulation.hpp"
-#include "master/coupling/fmu_subsystem.hpp"
 #include "master/coupling/statics.hpp"
-#include "master/system/ssd_reader.hpp"
+#include "tests/coupling/bundled_system.hpp"
 
 namespace mowersim::coupling::testing {
 namespace {
-
-std::unique_ptr<Assembly> load(const std::string& ssd) {
-  const system::SystemSpec spec =
-      system::read_ssd(std::filesystem::path(MOWERSIM_SOURCE_DIR) / "vehicles" / ssd);
-  std::vector<std::unique_ptr<Subsystem>> subs;
-  for (const auto& c : spec.components)
-    subs.push_back(std::make_unique<FmuSubsystem>(c, spec.gravity));
-  return std::make_unique<Assembly>(std::move(subs), spec.joints, spec.probes);
-}
 
 struct CoRun {
   Eigen::MatrixXd probes;  // one row per 1 ms output
@@ -53,7 +42,7 @@ CoRun co_run(Assembly& a, const Eigen::VectorXd& x0, int multiple, double t_end)
 }
 
 TEST(MacroStepControl, AtRestTheStepGrowsAndTheProbesStay) {
-  auto a = load("example/beam_on_tires.ssd");
+  auto a = load_bundled("example/beam_on_tires.ssd");
   const StaticEquilibrium eq = solve_static_equilibrium(*a, a->start_states());
   const CoRun fixed = co_run(*a, eq.x, 1, 1.0), grown = co_run(*a, eq.x, 64, 1.0);
   EXPECT_GE(grown.last_macro_step, 0.016);
@@ -67,7 +56,7 @@ TEST(MacroStepControl, AtRestTheStepGrowsAndTheProbesStay) {
 }
 
 TEST(MacroStepControl, ReleasedTheStepGrowsOnlyAsTheMotionSettles) {
-  auto a = load("example/rigid_body_on_tires.ssd");
+  auto a = load_bundled("example/rigid_body_on_tires.ssd");
   const Eigen::VectorXd x0 = a->start_states();
   const CoRun fixed = co_run(*a, x0, 1, 4.0), grown = co_run(*a, x0, 64, 4.0);
   // The first 0.2 s ring: there every macro step is the base one, the runs identical.
@@ -82,7 +71,7 @@ TEST(MacroStepControl, ReleasedTheStepGrowsOnlyAsTheMotionSettles) {
 }
 
 TEST(MacroStepControl, ProbesOutsideTheLastMacroStepAreRefused) {
-  auto a = load("example/rigid_body_on_tires.ssd");
+  auto a = load_bundled("example/rigid_body_on_tires.ssd");
   CoSimulation cs(*a, {});
   cs.initialize(0.0, a->start_states());
   cs.step();
