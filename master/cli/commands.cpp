@@ -192,37 +192,32 @@ Trace run(Assembly& a, const SimulateOptions& o, const Eigen::VectorXd& x0,
     co.step = o.step;
     co.scheme =
         o.held_interface ? coupling::InterfaceScheme::held : coupling::InterfaceScheme::ramp;
-    co.max_step_multiple = o.max_macro_step > 0.0 ? static_cast<int>(std::lround(o.max_macro_step / o.step)) : 1;
+    co.max_step_multiple =
+        o.max_macro_step > 0.0 ? static_cast<int>(std::lround(o.max_macro_step / o.step)) : 1;
     coupling::CoSimulation cs(a, co);
     cs.initialize(0.0, x0);
-    // Without --var columns the probes come from the port outputs of the last step; a column
-    // may be a port force, which the co-simulation views hold as the ramp's start, so with any
-    // the model-exchange instances are set to the step's end (states and reactions) and read.
+    // Without --var columns the probes come from the port outputs of the co-simulation's
+    // steps: at a step's end, or interpolated inside a longer one (--max-macro-step,
+    // CoSimulation::probes_at). A column may be a port force, which the co-simulation views hold
+    // as the ramp's start, so with any the model-exchange instances are set to the step's end
+    // (states and reactions) and read; --max-macro-step refuses columns.
     double unused = 0.0;  // the co-simulation reports its own violation after each step
-    auto row = [&] {
-      if (!columns.empty()) return sample(a, cs.time(), cs.states(), cs.multipliers(), columns, unused);
-      const coupling::OutputSample s = cs.sample({});
-      std::vector<double> r{s.time};
+    auto row = [&](double t) {
+      if (!columns.empty())
+        return sample(a, cs.time(), cs.states(), cs.multipliers(), columns, unused);
+      const coupling::OutputSample s = cs.probes_at(t);
+      std::vector<double> r{t};
       r.insert(r.end(), s.probe_motion.data(), s.probe_motion.data() + s.probe_motion.size());
       return r;
     };
-    tr.rows.push_back(row());
+    tr.rows.push_back(row(0.0));
     for (long k = 1; k <= steps; ++k) {
       const double t = k * o.step;
-      // With --max-macro-step a macro step may span several outputs: those inside it are
-      // interpolated (CoSimulation::probes_at); --var columns are refused then.
       while (cs.time() < t - 1e-9 * o.step) {
         cs.step();
         tr.max_violation = std::max(tr.max_violation, cs.constraint_violation());
       }
-      if (co.max_step_multiple == 1) {
-        tr.rows.push_back(row());
-      } else {
-        const coupling::OutputSample s = cs.probes_at(t);
-        std::vector<double> r{t};
-        r.insert(r.end(), s.probe_motion.data(), s.probe_motion.data() + s.probe_motion.size());
-        tr.rows.push_back(std::move(r));
-      }
+      tr.rows.push_back(row(t));
       progress.update(t);
     }
     tr.solver_stats = std::to_string(cs.num_subsystem_steps()) + " component steps";
@@ -262,7 +257,9 @@ void check_max_macro_step(const SimulateOptions& o) {
   if (o.max_macro_step == 0.0) return;
   const double ratio = o.max_macro_step / o.step;
   const long k = std::lround(std::log2(std::max(ratio, 1.0)));
-  if (!(ratio >= 1.0) || k > 20 || std::abs(ratio - std::ldexp(1.0, static_cast<int>(k))) > 1e-9 * ratio) {
+  const bool power_of_two =
+      ratio >= 1.0 && k <= 20 && std::abs(ratio - std::ldexp(1.0, static_cast<int>(k))) <= 1e-9 * ratio;
+  if (!power_of_two) {
     char buf[160];
     std::snprintf(buf, sizeof buf,
                   "--max-macro-step %g s must be --step %g s times a power of two (or 0: fixed)",

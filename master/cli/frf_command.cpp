@@ -381,9 +381,9 @@ int run_frf(const FrfOptions& o) {
     throw UsageError(s.str());
   }
   if (o.tolerances_given && !(sweep && o.coupling == "strong")) {
+    const std::string mode = sweep ? "--coupling cosim" : "--method analytic";
     throw UsageError("--rtol/--atol/--max-order set the strong coupling's IDA in a sweep and do "
-                     "nothing with " + std::string(sweep ? "--coupling cosim" : "--method analytic") +
-                     "; drop them or use --method sweep --coupling strong");
+                     "nothing with " + mode + "; drop them or use --method sweep --coupling strong");
   }
   if (!(o.rtol > 0.0 && o.rtol < 1.0) || !(o.atol > 0.0) || !std::isfinite(o.atol)) {
     std::ostringstream s;

@@ -67,7 +67,9 @@ class CoSimulation {
 
   double time() const { return t0_ + static_cast<double>(tick_) * options_.step; }
   std::int64_t tick() const { return tick_; }  // in units of options.step
-  double macro_step() const { return options_.step * static_cast<double>(std::int64_t{1} << level_); }
+  double macro_step() const {  // the current macro step, s
+    return options_.step * static_cast<double>(std::int64_t{1} << level_);
+  }
   Eigen::VectorXd states();
   // The reactions at the end of the last step (lambda_b; held: the held value).
   const Eigen::VectorXd& multipliers() const { return lambda_; }

@@ -93,7 +93,8 @@ TEST(FirstStep, OverTheHorizonSavesTheRampFromRestAndKeepsTheSolution) {
   EXPECT_GE(own.jacobians, 18);
   EXPECT_LE(horizon.jacobians, 12) << "with IDA's own first step: " << own.jacobians;
   // And with the coupling's default cj change (0.6) a Newton matrix lasts two doublings.
-  const StrongRun fewer = run_strong(*a, eq.x, true, 1.0, 1000, 1.0, StrongCouplingOptions{}.newton_matrix_cj_change);
+  const StrongRun fewer = run_strong(*a, eq.x, true, 1.0, 1000, 1.0,
+                                     StrongCouplingOptions{}.newton_matrix_cj_change);
   expect_same_solution(fewer, own, eq.x);
   EXPECT_LE(fewer.jacobians, 6) << "with cj change 0.25: " << horizon.jacobians;
   const Eigen::VectorXd start = a->start_states();

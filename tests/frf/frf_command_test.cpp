@@ -232,15 +232,16 @@ TEST(FrfCommand, MacroStepMustDivideTheSamplingStep) {
   EXPECT_THAT(error_of("0.00025"), ::testing::Not(::testing::HasSubstr("--macro-step")));
 }
 
-// IDA's tolerances and order belong to the strong sweep: refused with the co-simulation or the analytic
-// method, and checked by value; with the strong sweep they pass (the run then fails only for
+// IDA's tolerances and order belong to the strong sweep: refused with the co-simulation or the
+// analytic method, and checked by value; with the strong sweep they pass (the run then fails only for
 // want of a Shaker here).
 TEST(FrfCommand, TolerancesOnlyForTheStrongSweep) {
   const fs::path dir = fs::temp_directory_path() / "mowersim_frf_command_tolerance_test";
   fs::remove_all(dir);
   const fs::path ssd = write_system(dir);
   const auto error_of = [&](std::vector<std::string> extra) {
-    std::vector<std::string> args{"frf", ssd.string(), "--input", "P1", "--out", (dir / "out").string()};
+    std::vector<std::string> args{"frf", ssd.string(), "--input", "P1", "--out",
+                                  (dir / "out").string()};
     args.insert(args.end(), extra.begin(), extra.end());
     try {
       run(args);
@@ -249,7 +250,8 @@ TEST(FrfCommand, TolerancesOnlyForTheStrongSweep) {
     }
     return std::string();
   };
-  EXPECT_THAT(error_of({"--rtol", "1e-7"}), ::testing::HasSubstr("do nothing with --method analytic"));
+  EXPECT_THAT(error_of({"--rtol", "1e-7"}),
+              ::testing::HasSubstr("do nothing with --method analytic"));
   EXPECT_THAT(error_of({"--method", "sweep", "--coupling", "cosim", "--atol", "1e-9"}),
               ::testing::HasSubstr("do nothing with --coupling cosim"));
   EXPECT_THAT(error_of({"--method", "sweep", "--rtol", "2"}),
