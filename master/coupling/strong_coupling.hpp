@@ -35,7 +35,7 @@ struct StrongCouplingOptions {
   // wedge around the imaginary axis (A(alpha) with alpha 86, 73 and 52 degrees): a lightly
   // damped mode above the band, damping ratio below cos(alpha), is unstable at large h w, and
   // IDA keeps cutting its step there. 5 suits transients; a long forced vibration runs faster
-  // at 3 (docs/coupling.md, "Newton matrices and BDF order").
+  // at 3 (docs/coupling.md, "Newton matrices, BDF order and the first step").
   int max_order = 5;
   // A new Newton matrix when cj = alpha / h has moved by more than this fraction since the last
   // (IDASetDeltaCjLSetup; IDA's own is 0.25). Each costs a KLU refactorization (~13 ms on the
