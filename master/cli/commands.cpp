@@ -144,7 +144,7 @@ std::vector<double> sample(Assembly& a, double t, const Eigen::VectorXd& x,
                            double& violation) {
   if (!columns.empty()) a.set_inputs(t, x, lambda);
   const Eigen::VectorXd y = columns.empty() ? a.port_motions_at(t, x) : a.port_motions();
-  violation = a.num_multipliers() > 0 ? (a.g() * y).cwiseAbs().maxCoeff() : 0.0;
+  violation = a.constraint_violation(y);
   const Eigen::VectorXd probes = a.probe_rows() * y;
   std::vector<double> row{t};
   for (int i = 0; i < probes.size(); ++i) row.push_back(probes[i]);

@@ -32,6 +32,11 @@ namespace {
 
 using Complex = std::complex<double>;
 
+// Milliseconds from a to b (steady_clock points), for the solvers' summaries.
+double ms(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+  return 1e3 * std::chrono::duration<double>(b - a).count();
+}
+
 int index_of(const std::vector<std::string>& names, const std::string& name) {
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == name) return static_cast<int>(i);
@@ -301,7 +306,6 @@ std::vector<std::vector<Complex>> modal_frf(const coupling::Descriptor& d,
     return hc(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(i));
   });
   const auto t3 = std::chrono::steady_clock::now();
-  auto ms = [](auto a, auto b) { return 1e3 * std::chrono::duration<double>(b - a).count(); };
   char buf[400];
   std::snprintf(buf, sizeof buf,
                 "analytic (modal: %d modes to %g Hz + residual at s0 = %g 1/s, %.0f ms, lines %.1f "
@@ -342,7 +346,6 @@ std::vector<std::vector<Complex>> krylov_frf(const coupling::Descriptor& d,
     return frf.h[at[i]](outputs[k], 0);
   });
   const auto t2 = std::chrono::steady_clock::now();
-  auto ms = [](auto a, auto b) { return 1e3 * std::chrono::duration<double>(b - a).count(); };
   char buf[400];
   std::snprintf(buf, sizeof buf,
                 "analytic (krylov: %d vectors at the shift %.4g 1/s, %d solves, last change %.2g, "
@@ -380,7 +383,7 @@ int run_frf(const FrfOptions& o) {
       << " s into a whole number of co-simulation steps (or be 0: automatic)";
     throw UsageError(s.str());
   }
-  if (o.tolerances_given && !(sweep && o.coupling == "strong")) {
+  if (o.integrator_options_given && !(sweep && o.coupling == "strong")) {
     const std::string mode = sweep ? "--coupling cosim" : "--method analytic";
     throw UsageError("--rtol/--atol/--max-order set the strong coupling's IDA in a sweep and do "
                      "nothing with " + mode + "; drop them or use --method sweep --coupling strong");
@@ -605,7 +608,7 @@ void add_frf_command(CLI::App& app, FrfOptions& options, CLI::App*& cmd) {
   cmd->add_option("--uff-format", o->uff_format, "frf.uff as ascii (dataset 58) or binary (dataset 58b)")
       ->check(CLI::IsMember({"ascii", "binary"}))
       ->capture_default_str();
-  const auto given = [o](const std::string&) { o->tolerances_given = true; };
+  const auto given = [o](const std::string&) { o->integrator_options_given = true; };
   cmd->add_option("--rtol", o->rtol, "sweep, strong: IDA relative tolerance")
       ->capture_default_str()
       ->each(given);

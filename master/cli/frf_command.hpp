@@ -39,7 +39,7 @@ struct FrfOptions {
   // and a tenth of the Newton matrices (docs/frf.md, "The strong sweep's integrator").
   double rtol = 1e-6, atol = 1e-9;
   int max_order = 3;
-  bool tolerances_given = false;
+  bool integrator_options_given = false;  // --rtol, --atol or --max-order given
 };
 
 // Static equilibrium, then

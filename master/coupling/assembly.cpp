@@ -450,7 +450,11 @@ Eigen::VectorXd Assembly::consistent_multipliers(double t, const Eigen::VectorXd
 
 double Assembly::constraint_violation(double t, const Eigen::VectorXd& x) {
   if (num_multipliers() == 0) return 0.0;
-  return (g_ * port_motions_at(t, x)).cwiseAbs().maxCoeff();
+  return constraint_violation(port_motions_at(t, x));
+}
+
+double Assembly::constraint_violation(const Eigen::VectorXd& y) const {
+  return num_multipliers() == 0 ? 0.0 : (g_ * y).cwiseAbs().maxCoeff();
 }
 
 Eigen::VectorXd Assembly::port_motions_at(double t, const Eigen::VectorXd& x) {

@@ -84,8 +84,9 @@ class Assembly {
   Eigen::VectorXd project(const Eigen::VectorXd& x) const;
   // Multipliers consistent with x at the acceleration level: dv (f0 + W lambda) = 0.
   Eigen::VectorXd consistent_multipliers(double t, const Eigen::VectorXd& x);
-  // Largest |G Y| (m or rad) at x.
+  // Largest |G Y| (m or rad) at x, or for the port motions y (6P); 0 without joints.
   double constraint_violation(double t, const Eigen::VectorXd& x);
+  double constraint_violation(const Eigen::VectorXd& y) const;
 
   // Stacked wrench w = G^T lambda + w_bushing(Y, Y') for the co-simulation (6P).
   Eigen::VectorXd wrenches(const Eigen::VectorXd& lambda, const Eigen::VectorXd& y,

@@ -94,7 +94,7 @@ void CoSimulation::initialize(double t0, const Eigen::VectorXd& x0_in,
   t_start_ = t0;
   y_before_ = y_;
   yv_before_ = yv_;
-  violation_ = assembly_.num_multipliers() ? (assembly_.g() * y_).cwiseAbs().maxCoeff() : 0.0;
+  violation_ = assembly_.constraint_violation(y_);
 }
 
 void CoSimulation::apply(const Eigen::VectorXd& p, const std::vector<int>& which) {
@@ -177,14 +177,13 @@ void CoSimulation::build_interface_jacobian(const Eigen::VectorXd& r0) {
 double CoSimulation::attempt_step() {
   const auto& subs = assembly_.subsystems();
   const int m = assembly_.num_multipliers();
-  Eigen::VectorXd predicted;
   if (options_.scheme == InterfaceScheme::ramp) {
     // Predict: continue the last ramp over this step's length (exact for reactions linear in
     // time).
     const Eigen::VectorXd last_a = lambda_a_;
     lambda_a_ = lambda_;
     if (last_step_ > 0.0) lambda_ += (lambda_ - last_a) * (macro_step() / last_step_);
-    predicted = unknowns();
+    if (max_level_ > 0) predicted_ = unknowns();
   }
   apply(unknowns(), all_);
   step_all(all_);
@@ -212,10 +211,10 @@ double CoSimulation::attempt_step() {
     ++last_iterations_;
   }
   residual_ = r.cwiseAbs().maxCoeff();
-  violation_ = (assembly_.g() * y_).cwiseAbs().maxCoeff();
+  violation_ = assembly_.constraint_violation(y_);
   if (max_level_ == 0) return 0.0;
   const Eigen::VectorXd p = unknowns();
-  return ((p - predicted).array().abs() /
+  return ((p - predicted_).array().abs() /
           (options_.reaction_atol + options_.reaction_rtol * p.array().abs()))
       .maxCoeff();
 }
@@ -227,14 +226,17 @@ void CoSimulation::step() {
   const auto& subs = assembly_.subsystems();
   y_start_ = y_;
   yv_start_ = yv_;
-  const Eigen::VectorXd lambda_a0 = lambda_a_, lambda0 = lambda_;
+  if (max_level_ > 0) {
+    lambda_a_start_ = lambda_a_;
+    lambda_start_ = lambda_;
+  }
   for (const auto& s : subs) s->cs_save_state();
   double error = attempt_step();
   while (error > 1.0 && level_ > 0) {
     // Missed: back to the start, half the step.
     for (const auto& s : subs) s->cs_restore_state();
-    lambda_a_ = lambda_a0;
-    lambda_ = lambda0;
+    lambda_a_ = lambda_a_start_;
+    lambda_ = lambda_start_;
     y_ = y_start_;
     yv_ = yv_start_;
     --level_;
@@ -246,6 +248,7 @@ void CoSimulation::step() {
   yv_before_ = yv_start_;
   last_step_ = macro_step();
   tick_ += std::int64_t{1} << level_;
+  if (max_level_ == 0) return;
   calm_ = error <= 0.1 ? calm_ + 1 : 0;
   if (calm_ >= kCalmSteps && level_ < max_level_) {
     ++level_;
@@ -278,7 +281,7 @@ OutputSample CoSimulation::probes_at(double t) const {
   }
   OutputSample o;
   o.time = t;
-  if (h <= slack) {
+  if (h <= slack || std::abs(t - end) <= slack) {  // at the step's end: its own outputs
     o.probe_motion = assembly_.probe_rows() * y_;
     o.probe_velocity = assembly_.probe_rows() * yv_;
     return o;
@@ -298,10 +301,7 @@ OutputSample CoSimulation::probes_at(double t) const {
 }
 
 OutputSample CoSimulation::sample(const std::vector<NamedOutput>& outputs) {
-  OutputSample o;
-  o.time = time();
-  o.probe_motion = assembly_.probe_rows() * y_;
-  o.probe_velocity = assembly_.probe_rows() * yv_;
+  OutputSample o = probes_at(time());
   o.named.resize(static_cast<Eigen::Index>(outputs.size()));
   for (std::size_t k = 0; k < outputs.size(); ++k) {
     o.named[static_cast<Eigen::Index>(k)] =

@@ -114,6 +114,8 @@ class CoSimulation {
   double last_step_ = 0.0;  // length of the last accepted step, s (0: none yet)
   double t_start_ = 0.0;    // start of the last accepted step
   Eigen::VectorXd y_before_, yv_before_;  // port motions and velocities there
+  // With the control: the step's predicted unknowns, and its start's reactions (for a redo).
+  Eigen::VectorXd predicted_, lambda_a_start_, lambda_start_;
   double violation_ = 0.0, residual_ = 0.0;
   int last_iterations_ = 0;
   long subsystem_steps_ = 0;
